@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "core/error.hpp"
+
 #include "kernels/cubic_spline.hpp"
 #include "kernels/tait_eos.hpp"
 #include "kernels/wendland.hpp"
@@ -20,16 +22,18 @@ class InteractorImpl final : public Interactor {
     diffusion_name = Diffusion::name;
   }
   using Interactor::compute;
-  void compute(const ParticleState& s, const CellList& cells, const PassRows& rows, Derivatives& out,
-               InteractionCount* count) override {
+  void load(const ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted) override {
     // Pressure once per particle and pass, outside the pair loop. The origin is the global
     // grid's on every rank, so a particle's float coordinates are the same everywhere.
     const Vec3 origin = cells.grid().origin;
     if (gamma7_) {
-      hot_.fill(s, cells.size(), rows.row_of_sorted, origin, eos7_, c_.mass_fluid, c_.mass_bound);
+      hot_.fill(s, cells.size(), row_of_sorted, origin, eos7_, c_.mass_fluid, c_.mass_bound);
     } else {
-      hot_.fill(s, cells.size(), rows.row_of_sorted, origin, eos_any_, c_.mass_fluid, c_.mass_bound);
+      hot_.fill(s, cells.size(), row_of_sorted, origin, eos_any_, c_.mass_fluid, c_.mass_bound);
     }
+  }
+  void compute(const CellList& cells, const PassRows& rows, Derivatives& out, InteractionCount* count) override {
+    if (hot_.x.size() != cells.size()) throw Error("Interactor::compute: the loaded particles are not those of this cell list (load() it first)");
     interact<Dim, Kernel, Viscosity, Diffusion>(hot_, cells, rows, kernel_, c_, out, count);
   }
   const PhysicsConstants& constants() const override { return c_; }

@@ -3,7 +3,9 @@
 // diffusion) become one instantiation of the interaction loop behind this interface, called
 // once per pass, so the loop itself holds no option tests.
 
+#include <cstdint>
 #include <memory>
+#include <span>
 #include <string>
 
 #include "case/case_def.hpp"
@@ -15,15 +17,22 @@ namespace sph::solver {
 class Interactor {
  public:
   virtual ~Interactor() = default;
-  /// Computes the targets of `rows` (see PassRows) over the particles of `cells`, into `out`
-  /// (begin_pass() first; several calls may fill one pass).
-  virtual void compute(const ParticleState& s, const CellList& cells, const PassRows& rows,
-                       Derivatives& out, InteractionCount* count) = 0;
+  /// Copies the particles of `cells` (cell-list position k from state row row_of_sorted[k],
+  /// or row k when it is empty) into the loop's arrays, with their pressure: once per cell
+  /// list and pass, however many compute() calls follow.
+  virtual void load(const ParticleState& s, const CellList& cells,
+                    std::span<const std::uint32_t> row_of_sorted) = 0;
+  /// Computes the targets of `rows` (see PassRows; its row_of_sorted the one given to load())
+  /// over the particles of `cells` loaded last, into `out` (begin_pass() first; several calls
+  /// may fill one pass).
+  virtual void compute(const CellList& cells, const PassRows& rows, Derivatives& out,
+                       InteractionCount* count) = 0;
   /// A whole pass over the owned rows of `s`, sorted as `cells` says (no halo).
   void compute(const ParticleState& s, const CellList& cells, Derivatives& out,
                InteractionCount* count) {
     out.begin_pass(s.owned);
-    compute(s, cells, PassRows{}, out, count);
+    load(s, cells, {});
+    compute(cells, PassRows{}, out, count);
   }
   virtual const PhysicsConstants& constants() const = 0;
   std::string kernel_name, viscosity_name, diffusion_name;

@@ -287,8 +287,9 @@ void Simulation::pass(bool first) {
   derivatives_.begin_pass(state_.owned);
   const std::vector<std::uint32_t>& interior = halo_->interior_rows();
   bool arrived = false;
+  interactor_->load(state_, cells_, {});
   if (ranks_ == 1) {
-    interactor_->compute(state_, cells_, PassRows{}, derivatives_, &count_);
+    interactor_->compute(cells_, PassRows{}, derivatives_, &count_);
   } else {
     // In chunks, testing the messages between them: MPI moves large messages only inside MPI
     // calls, so the tests are what lets the transfer progress behind the computation.
@@ -299,7 +300,7 @@ void Simulation::pass(bool first) {
       if (hi > lo) {
         PassRows rows;
         rows.targets = std::span<const std::uint32_t>(interior).subspan(lo, hi - lo);
-        interactor_->compute(state_, cells_, rows, derivatives_, &count_);
+        interactor_->compute(cells_, rows, derivatives_, &count_);
       }
       if (!arrived) arrived = halo_->arrived();
     }
@@ -337,7 +338,8 @@ void Simulation::pass(bool first) {
       if (r < state_.owned && border[r]) border_targets_.push_back(static_cast<std::uint32_t>(k));
     }
   }
-  interactor_->compute(state_, merged_, PassRows{row_of_sorted_, border_targets_}, derivatives_, &count_);
+  interactor_->load(state_, merged_, row_of_sorted_);
+  interactor_->compute(merged_, PassRows{row_of_sorted_, border_targets_}, derivatives_, &count_);
   figures_.compute_seconds += t.seconds();
 }
 
