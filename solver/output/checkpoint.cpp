@@ -37,20 +37,20 @@ std::vector<std::uint64_t> id_order(const ParticleState& s) {
 
 /// The integrator history arrays, in the order of the datasets.
 struct HistoryFlags {
-  bool pos_prev = false, vel_prev = false, rho_prev = false;
+  bool pos_prev = false, vel_prev = false, rho_prev = false, tau = false;
 };
 
 HistoryFlags allocated_history(const ParticleState& s) {
-  return {!s.pos_prev.empty(), !s.vel_prev.empty(), !s.rho_prev.empty()};
+  return {!s.pos_prev.empty(), !s.vel_prev.empty(), !s.rho_prev.empty(), s.has_tau};
 }
 
 /// The history arrays allocated on any rank; `problem` says when a rank with rows lacks one.
 HistoryFlags history_on_any_rank(const ParticleState& s, const IoComm& comm, std::string& problem) {
   const HistoryFlags mine = allocated_history(s);
   if (!comm.parallel) return mine;
-  int any[3] = {mine.pos_prev, mine.vel_prev, mine.rho_prev};
-  MPI_Allreduce(MPI_IN_PLACE, any, 3, MPI_INT, MPI_MAX, comm.comm);
-  const HistoryFlags all{any[0] != 0, any[1] != 0, any[2] != 0};
+  int any[4] = {mine.pos_prev, mine.vel_prev, mine.rho_prev, mine.tau};
+  MPI_Allreduce(MPI_IN_PLACE, any, 4, MPI_INT, MPI_MAX, comm.comm);
+  const HistoryFlags all{any[0] != 0, any[1] != 0, any[2] != 0, any[3] != 0};
   // A rank without rows cannot tell an allocated empty array from none: it needs no check.
   const auto lacks = [&](bool anywhere, bool here, const char* name) {
     if (problem.empty() && anywhere && !here && s.owned > 0)
@@ -59,6 +59,7 @@ HistoryFlags history_on_any_rank(const ParticleState& s, const IoComm& comm, std
   lacks(all.pos_prev, mine.pos_prev, "pos_prev");
   lacks(all.vel_prev, mine.vel_prev, "vel_prev");
   lacks(all.rho_prev, mine.rho_prev, "rho_prev");
+  lacks(all.tau, mine.tau, "sps_tau");
   return all;
 }
 
@@ -85,7 +86,8 @@ std::string check_state(const ParticleState& s) {
         short_of("vel", s.vel.size(), 3, false), short_of("rho", s.rho.size(), 1, false),
         short_of("pos_prev", s.pos_prev.size(), 3, true),
         short_of("vel_prev", s.vel_prev.size(), 3, true),
-        short_of("rho_prev", s.rho_prev.size(), 1, true)})
+        short_of("rho_prev", s.rho_prev.size(), 1, true),
+        short_of("sps_tau", s.tau.size(), 6, true)})
     if (!problem.empty()) return problem;
   return {};
 }
@@ -123,6 +125,9 @@ void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64
   if (history.rho_prev)
     h5::write_rows(file, {"rho_prev", H5T_NATIVE_FLOAT, 1}, H5T_IEEE_F32LE, rows,
                    gather<float, 1>(s.rho_prev, order).data(), comm);
+  if (history.tau)
+    h5::write_rows(file, {"sps_tau", H5T_NATIVE_FLOAT, 6}, H5T_IEEE_F32LE, rows,
+                   gather<float, 6>(s.tau, order).data(), comm);
   h5::Id group = h5::create_group(file, "excluded");
   write_excluded_table(group.get(), c.excluded, comm);
 }
@@ -156,6 +161,10 @@ void read_extras(hid_t file, Checkpoint& c, h5::Rows rows, const IoComm& comm) {
   if (h5::exists(file, "rho_prev"))
     h5::read_rows(file, {"rho_prev", H5T_NATIVE_FLOAT, 1}, {H5T_FLOAT, false, 4}, rows, s.rho_prev,
                   comm);
+  if (h5::exists(file, "sps_tau")) {
+    h5::read_rows(file, {"sps_tau", H5T_NATIVE_FLOAT, 6}, {H5T_FLOAT, false, 4}, rows, s.tau, comm);
+    s.has_tau = true;
+  }
   if (!h5::exists(file, "excluded")) throw h5::H5Failure("group 'excluded' is missing");
   h5::Id group(h5::check_id(H5Gopen2(file, "excluded", H5P_DEFAULT),
                             "cannot open group 'excluded' (is it a group?)"),

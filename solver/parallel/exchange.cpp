@@ -20,6 +20,7 @@ struct Migrant {
   float vel_prev[3];
   float rho;
   float rho_prev;
+  float tau[6];
   std::uint64_t id;
   std::uint16_t mk;
   std::uint8_t type;
@@ -64,6 +65,7 @@ Migrant pack(const ParticleState& s, std::size_t r) {
   }
   m.rho = s.rho[r];
   if (s.has_vel_rho_prev) m.rho_prev = s.rho_prev[r];
+  if (s.has_tau) std::copy_n(s.tau.data() + 6 * r, 6, m.tau);
   m.id = s.id[r];
   m.mk = s.mk[r];
   m.type = s.type[r];
@@ -79,6 +81,7 @@ void append(ParticleState& s, const Migrant& m) {
   }
   s.rho.push_back(m.rho);
   if (s.has_vel_rho_prev) s.rho_prev.push_back(m.rho_prev);
+  if (s.has_tau) s.tau.insert(s.tau.end(), m.tau, m.tau + 6);
   s.id.push_back(m.id);
   s.mk.push_back(m.mk);
   s.type.push_back(m.type);
@@ -225,7 +228,9 @@ int Halo::neighbour_ranks() const {
 void Halo::post(const ParticleState& s, bool full) {
   requests_.clear();
   if (size_ == 1) return;
-  const std::size_t record = full ? sizeof(HaloFull) : sizeof(HaloRefresh);
+  // With SPS the particle's tau (6 floats) follows the record.
+  const std::size_t base = full ? sizeof(HaloFull) : sizeof(HaloRefresh);
+  const std::size_t record = base + (s.has_tau ? 6 * sizeof(float) : 0);
   send_buf_.resize(send_total_ * record);
   recv_buf_.resize(recv_total_ * record);
   std::size_t at = 0;
@@ -252,7 +257,7 @@ void Halo::post(const ParticleState& s, bool full) {
         h.rho = s.rho[r];
         h.id = s.id[r];
         h.type = s.type[r];
-        std::memcpy(out + k * record, &h, record);
+        std::memcpy(out + k * record, &h, base);
       } else {
         HaloRefresh h{};
         for (int c = 0; c < 3; ++c) {
@@ -260,8 +265,9 @@ void Halo::post(const ParticleState& s, bool full) {
           h.vel[c] = s.vel[3 * r + c];
         }
         h.rho = s.rho[r];
-        std::memcpy(out + k * record, &h, record);
+        std::memcpy(out + k * record, &h, base);
       }
+      if (s.has_tau) std::memcpy(out + k * record + base, s.tau.data() + 6 * r, 6 * sizeof(float));
     }
     requests_.emplace_back();
     MPI_Isend(out, static_cast<int>(rows.size() * record), MPI_BYTE, q, full ? 21 : 22, comm_, &requests_.back());
@@ -293,10 +299,13 @@ double Halo::finish_full(ParticleState& s) {
   s.type.resize(n);
   s.id.resize(n);
   s.mk.resize(n, 0);
+  const std::size_t record = sizeof(HaloFull) + (s.has_tau ? 6 * sizeof(float) : 0);
+  if (s.has_tau) s.tau.resize(6 * n);
   for (std::size_t k = 0; k < recv_total_; ++k) {
     HaloFull h;
-    std::memcpy(&h, recv_buf_.data() + k * sizeof(HaloFull), sizeof(HaloFull));
+    std::memcpy(&h, recv_buf_.data() + k * record, sizeof(HaloFull));
     const std::size_t r = s.owned + k;
+    if (s.has_tau) std::memcpy(s.tau.data() + 6 * r, recv_buf_.data() + k * record + sizeof(HaloFull), 6 * sizeof(float));
     for (int c = 0; c < 3; ++c) {
       s.pos[3 * r + c] = h.pos[c];
       s.vel[3 * r + c] = h.vel[c];
@@ -313,10 +322,13 @@ double Halo::finish_refresh(ParticleState& s) {
   if (!requests_.empty()) MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   requests_.clear();
   const double waited = wait.seconds();
+  const std::size_t record = sizeof(HaloRefresh) + (s.has_tau ? 6 * sizeof(float) : 0);
   for (std::size_t k = 0; k < recv_total_; ++k) {
     HaloRefresh h;
-    std::memcpy(&h, recv_buf_.data() + k * sizeof(HaloRefresh), sizeof(HaloRefresh));
+    std::memcpy(&h, recv_buf_.data() + k * record, sizeof(HaloRefresh));
     const std::size_t r = s.owned + k;
+    if (s.has_tau)
+      std::memcpy(s.tau.data() + 6 * r, recv_buf_.data() + k * record + sizeof(HaloRefresh), 6 * sizeof(float));
     for (int c = 0; c < 3; ++c) {
       s.pos[3 * r + c] = h.pos[c];
       s.vel[3 * r + c] = h.vel[c];
@@ -352,6 +364,8 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
       out.pos_prev = rows(s.pos_prev, 3);
       out.vel_prev = rows(s.vel_prev, 3);
       out.rho_prev = rows(s.rho_prev, 1);
+      out.has_tau = s.has_tau;
+      out.tau = rows(s.tau, 6);
     }
     out.permute(order);
     *offset = 0;
@@ -370,6 +384,7 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
   ParticleState out;
   out.has_pos_prev = with_history && s.has_pos_prev;
   out.has_vel_rho_prev = with_history && s.has_vel_rho_prev;
+  out.has_tau = with_history && s.has_tau;
   for (auto* v : {&out.pos, &out.pos_prev}) v->reserve(3 * in.size());
   for (const Migrant& m : in) append(out, m);
   out.owned = out.size();

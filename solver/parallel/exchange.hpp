@@ -49,12 +49,13 @@ class Halo {
   /// blocks of a foreign block): with the halo, what the border pass needs.
   const std::vector<std::uint8_t>& near_border() const { return near_; }
 
-  /// Starts sending the planned rows (pos, vel, rho, type, id) and receiving the others'.
+  /// Starts sending the planned rows (pos, vel, rho, type, id; tau with SPS viscosity) and
+  /// receiving the others'.
   void post_full(const ParticleState& s);
   /// Waits for post_full's messages and appends the received particles to `s` as halo rows
   /// (rows [owned, owned + halo_size())), by source rank. Returns the seconds spent waiting.
   double finish_full(ParticleState& s);
-  /// Starts sending the same rows' pos, vel and rho again (after the predictor).
+  /// Starts sending the same rows' pos, vel and rho (and tau) again (after the predictor).
   void post_refresh(const ParticleState& s);
   /// Waits and overwrites the halo rows of `s` in place. Returns the seconds spent waiting.
   double finish_refresh(ParticleState& s);

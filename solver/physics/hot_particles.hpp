@@ -22,6 +22,21 @@ struct HotParticles {
   std::vector<float> mass;        ///< m_b
   std::vector<float> bound;       ///< 1 boundary, 0 fluid
   std::vector<float> fluid;       ///< 1 - bound
+  /// SPS viscosity only: tau / rho per component (xx xy xz yy yz zz), from ParticleState::tau.
+  std::vector<float> tau[6];
+
+  /// Copies the tau of the same n rows (fill_tau after fill, with the same row_of).
+  void fill_tau(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of) {
+    const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
+    for (auto& v : tau) v.resize(n);
+    const std::int64_t count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < count; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const std::size_t r = gather ? gather[k] : k;
+      for (int c = 0; c < 6; ++c) tau[c][k] = s.tau[6 * r + c];
+    }
+  }
 
   /// Copies n rows of the state, hot row k from state row row_of[k] (row k when row_of is
   /// empty); `pressure(rho)` gives P.

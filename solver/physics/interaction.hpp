@@ -70,6 +70,13 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const float* __restrict mass = hp.mass.data();
   const float* __restrict bound = hp.bound.data();
   const float* __restrict fluid = hp.fluid.data();
+  // SPS viscosity: tau / rho of the neighbours (zero for boundary particles).
+  const float* __restrict t0 = Viscosity::kSps ? hp.tau[0].data() : nullptr;
+  const float* __restrict t1 = Viscosity::kSps ? hp.tau[1].data() : nullptr;
+  const float* __restrict t2 = Viscosity::kSps ? hp.tau[2].data() : nullptr;
+  const float* __restrict t3 = Viscosity::kSps ? hp.tau[3].data() : nullptr;
+  const float* __restrict t4 = Viscosity::kSps ? hp.tau[4].data() : nullptr;
+  const float* __restrict t5 = Viscosity::kSps ? hp.tau[5].data() : nullptr;
   const auto cell_of = cells.cell_of_sorted();
   std::uint32_t* const cost = out.track_cost ? out.candidates.data() : nullptr;
   float max_ace = 0, max_visc = -std::numeric_limits<float>::max();
@@ -84,6 +91,12 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
     const float vxa = vx[a], vya = vy[a], vza = vz[a];
     const float rho_a = rho[a], press_a = press[a], inv_rho_a = inv_rho[a];
     float ax = 0, ay = 0, az = 0, drho = 0;
+    // SPS: the particle's own tau / rho, and its velocity gradient sums (see LaminarSpsViscosity).
+    float ta0 = 0, ta1 = 0, ta2 = 0, ta3 = 0, ta4 = 0, ta5 = 0;
+    float g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0;
+    if constexpr (Viscosity::kSps) {
+      ta0 = t0[a], ta1 = t1[a], ta2 = t2[a], ta3 = t3[a], ta4 = t4[a], ta5 = t5[a];
+    }
     float visc = -std::numeric_limits<float>::max();
     std::uint64_t near = 0;
     // The neighbour ranges first (one per row of cells: at most 25 with cells of h), then
@@ -120,7 +133,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         }
         continue;
       }
-#pragma omp simd reduction(+ : ax, ay, az, drho, near) reduction(max : visc)
+#pragma omp simd reduction(+ : ax, ay, az, drho, near, g0, g1, g2, g3, g4, g5) reduction(max : visc)
       for (std::size_t b = lo; b < hi; ++b) {
         const float dx = xa - x[b], dz = za - z[b];
         const float dy = Dim == 3 ? ya - y[b] : 0.0f;
@@ -144,6 +157,22 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         ax += g * dx + v * dvx;
         ay += g * dy + v * dvy;
         az += g * dz + v * dvz;
+        if constexpr (Viscosity::kSps) {
+          const float frx = f * dx, fry = f * dy, frz = f * dz;
+          const float sxx = ta0 + t0[b], sxy = ta1 + t1[b], sxz = ta2 + t2[b];
+          const float syy = ta3 + t3[b], syz = ta4 + t4[b], szz = ta5 + t5[b];
+          ax += m * (sxx * frx + sxy * fry + sxz * frz);
+          ay += m * (sxy * frx + syy * fry + syz * frz);
+          az += m * (sxz * frx + syz * fry + szz * frz);
+          const float vol = -m * inv_rho_b;
+          const float ux = dvx * vol, uy = dvy * vol, uz = dvz * vol;
+          g0 += ux * frx;
+          g1 += ux * fry + uy * frx;
+          g2 += ux * frz + uz * frx;
+          g3 += uy * fry;
+          g4 += uy * frz + uz * fry;
+          g5 += uz * frz;
+        }
         const bool inside = r2 < support2;
         visc = std::max(visc, inside ? dot * inv_r2_eta2 : -std::numeric_limits<float>::max());
         near += inside ? 1u : 0u;
@@ -161,6 +190,10 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
     ace[2] = az + c.gravity[2];
     max_ace = std::max(max_ace, std::sqrt(ace[0] * ace[0] + ace[1] * ace[1] + ace[2] * ace[2]));
     max_visc = std::max(max_visc, visc);
+    if constexpr (Viscosity::kSps) {
+      const float grad[6] = {g0, g1, g2, g3, g4, g5};
+      viscosity.stress(grad, rho_a, out.tau.data() + 6 * row);  // boundary rows keep tau 0
+    }
   }
   out.max_ace = std::max(out.max_ace, max_ace);
   out.max_visc = std::max(out.max_visc, max_visc);

@@ -1,5 +1,6 @@
 #include "solver/physics/interactor.hpp"
 
+#include <cmath>
 #include <vector>
 
 #include "core/error.hpp"
@@ -31,9 +32,16 @@ class InteractorImpl final : public Interactor {
     } else {
       hot_.fill(s, cells.size(), row_of_sorted, origin, eos_any_, c_.mass_fluid, c_.mass_bound);
     }
+    if constexpr (Viscosity::kSps) {
+      if (!s.has_tau) throw Error("Interactor::load: SPS viscosity needs the particles' tau (ParticleState::has_tau)");
+      hot_.fill_tau(s, cells.size(), row_of_sorted);
+    }
   }
   void compute(const CellList& cells, const PassRows& rows, Derivatives& out, InteractionCount* count) override {
-    if (hot_.x.size() != cells.size()) throw Error("Interactor::compute: the loaded particles are not those of this cell list (load() it first)");
+    if (hot_.x.size() != cells.size())
+      throw Error("Interactor::compute: the loaded particles are not those of this cell list (load() it first)");
+    if (Viscosity::kSps && out.tau.size() < 6 * out.drho.size())
+      throw Error("Interactor::compute: SPS viscosity needs Derivatives::with_tau before begin_pass()");
     interact<Dim, Kernel, Viscosity, Diffusion>(hot_, cells, rows, kernel_, c_, out, count);
   }
   const PhysicsConstants& constants() const override { return c_; }
@@ -61,6 +69,7 @@ template <int Dim, class Kernel>
 std::unique_ptr<Interactor> with_viscosity(const CaseDef& c, const PhysicsConstants& pc, double h, const TaitEos& eos) {
   const int ddt = c.parameters.density_dt;
   if (c.parameters.visco_treatment == 1) return with_diffusion<Dim, Kernel, ArtificialViscosity>(ddt, pc, h, eos);
+  if (c.parameters.visco_treatment == 2) return with_diffusion<Dim, Kernel, LaminarSpsViscosity>(ddt, pc, h, eos);
   return with_diffusion<Dim, Kernel, LaminarViscosity>(ddt, pc, h, eos);
 }
 
@@ -88,14 +97,12 @@ PhysicsConstants physics_constants(const CaseDef& c, const ResolvedConstants& k)
   p.visco = static_cast<float>(c.parameters.visco);
   p.visco_bound_factor = static_cast<float>(c.parameters.visco_bound_factor);
   p.ddt_value = static_cast<float>(c.parameters.density_dt_value);
+  p.sps_smag = static_cast<float>(std::pow(0.12 * k.dp, 2));
+  p.sps_blin = static_cast<float>((2.0 / 3.0) * 0.0066 * k.dp * k.dp);
   return p;
 }
 
 std::unique_ptr<Interactor> make_interactor(const CaseDef& c, const ResolvedConstants& k) {
-  if (c.parameters.visco_treatment == 2) {
-    throw InputError({c.path, 0, "parameter"}, "ViscoTreatment 2 (laminar + SPS turbulence) is not supported yet",
-                     "use ViscoTreatment 1 (artificial) or 3 (laminar)");
-  }
   const PhysicsConstants pc = physics_constants(c, k);
   const TaitEos eos{k.rho0, k.b, k.gamma};
   if (k.dim == 2) return with_kernel<2>(c, pc, k.h, eos);

@@ -41,8 +41,7 @@ class Interactor {
 /// The physics constants of a case, in the loop's precision.
 PhysicsConstants physics_constants(const CaseDef& c, const ResolvedConstants& k);
 
-/// Chooses the instantiation for the case. Options not built yet (laminar + SPS viscosity)
-/// are an InputError naming the parameter.
+/// Chooses the instantiation for the case.
 std::unique_ptr<Interactor> make_interactor(const CaseDef& c, const ResolvedConstants& k);
 
 }  // namespace sph::solver

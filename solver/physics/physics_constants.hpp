@@ -16,6 +16,8 @@ struct PhysicsConstants {
   float visco = 0;             ///< alpha (artificial) or kinematic viscosity nu (laminar)
   float visco_bound_factor = 1;
   float ddt_value = 0.1f;      ///< delta of the density diffusion term
+  float sps_smag = 0;          ///< SPS: (Cs dp)^2, Smagorinsky constant Cs = 0.12, filter width dp
+  float sps_blin = 0;          ///< SPS: (2/3) CI dp^2, CI = 0.0066 (Blin et al. 2003)
 };
 
 }  // namespace sph::solver

@@ -196,6 +196,21 @@ void Simulation::load() {
   partition();
   figures_.migrated_out += migrate(state_, *decomposition_, comm_).sent;
   if (!options_.restart) allocate_history(state_, algorithm);
+  // Laminar + SPS viscosity: the stress of the last pass, zero before the first one.
+  const bool sps = case_.parameters.visco_treatment == 2;
+  derivatives_.with_tau = sps;
+  if (sps && !options_.restart) {
+    state_.has_tau = true;
+    state_.tau.assign(6 * state_.owned, 0.0f);
+  } else if (sps && (!state_.has_tau || state_.tau.size() != 6 * state_.owned)) {
+    throw IoError(options_.rundir + "/checkpoint.h5",
+                  "the case uses ViscoTreatment 2 (laminar + SPS) but the checkpoint holds no sps_tau dataset for its "
+                  "particles (written by a run with another viscosity?): restart from a checkpoint of this case, or "
+                  "run from the start without --restart");
+  } else if (!sps) {
+    state_.has_tau = false;
+    state_.tau.clear();
+  }
 
   // Prescribed motion and wave paddles (pure functions of time: nothing to checkpoint), damping.
   MotionOptions mo;
@@ -360,6 +375,7 @@ double Simulation::step() {
   halo_rows_sum_ += halo_->halo_size();
   halo_sent_sum_ += halo_->sent_rows();
   pass(true);
+  keep_sps_stress();
   // Gauges see the particles at the start of the step, halo included.
   if (gauges_ && gauges_->due(time_)) gauges_->compute(time_, state_, *decomposition_, comm_);
   if (ranks_ > 1) {
@@ -380,6 +396,7 @@ double Simulation::step() {
     move_boundaries(time_, time_ + 0.5 * dt);
     figures_.compute_seconds += t.seconds();
     pass(false);
+    keep_sps_stress();
     t.restart();
     symplectic_corrector(state_, derivatives_, dt, rho0);
     move_boundaries(time_ + 0.5 * dt, time_ + dt);
@@ -394,6 +411,12 @@ double Simulation::step() {
   figures_.compute_seconds += t.seconds();
   dt_previous_ = dt;
   return dt;
+}
+
+void Simulation::keep_sps_stress() {
+  // The pass has read every particle's tau (owned and halo): the owned rows take the new one.
+  if (!state_.has_tau) return;
+  std::copy_n(derivatives_.tau.begin(), 6 * state_.owned, state_.tau.begin());
 }
 
 void Simulation::move_boundaries(double t0, double t1) {

@@ -104,6 +104,8 @@ class Simulation {
   std::unique_ptr<GaugeSet> gauges_;  ///< null when the case has none
   MotionSet motion_;                  ///< <objreal> motions and wave paddles (empty: none)
   Damping damping_;                   ///< <damping> zones (empty: none)
+  /// SPS viscosity: the owned rows take the stress the last pass computed, for the next one.
+  void keep_sps_stress();
   void move_boundaries(double t0, double t1);
   CellList cells_;                ///< owned rows (the state is sorted by it)
   CellList merged_;               ///< owned and halo rows, for border particles

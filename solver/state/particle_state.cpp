@@ -41,6 +41,7 @@ void ParticleState::permute(std::span<const std::uint32_t> order) {
   permute_array<double, 3>(pos_prev, order);
   permute_array<float, 3>(vel_prev, order);
   permute_array<float, 1>(rho_prev, order);
+  permute_array<float, 6>(tau, order);
 }
 
 void ParticleState::compact(std::span<const std::uint8_t> keep) {
@@ -55,6 +56,7 @@ void ParticleState::compact(std::span<const std::uint8_t> keep) {
   compact_array<double, 3>(pos_prev, keep);
   compact_array<float, 3>(vel_prev, keep);
   compact_array<float, 1>(rho_prev, keep);
+  compact_array<float, 6>(tau, keep);
   owned = kept_owned;
 }
 
@@ -65,12 +67,13 @@ void ParticleState::drop_halo() {
   type.resize(owned);
   id.resize(owned);
   mk.resize(owned);
+  if (has_tau) tau.resize(6 * owned);
 }
 
 std::uint64_t ParticleState::bytes() const {
   return pos.capacity() * 8 + vel.capacity() * 4 + rho.capacity() * 4 + type.capacity() +
          id.capacity() * 8 + mk.capacity() * 2 + pos_prev.capacity() * 8 +
-         vel_prev.capacity() * 4 + rho_prev.capacity() * 4;
+         vel_prev.capacity() * 4 + rho_prev.capacity() * 4 + tau.capacity() * 4;
 }
 
 ParticleState state_from_arrays(ParticleArrays&& a) {

@@ -30,6 +30,12 @@ struct ParticleState {
   bool has_pos_prev = false;
   bool has_vel_rho_prev = false;
 
+  /// Laminar + SPS viscosity only: the sub-particle stress over density of each particle,
+  /// tau / rho = 2 nu_t S - (2/3) k I (xx xy xz yy yz zz, zero for boundary particles), from the
+  /// velocity gradient of the last interaction pass, used by the next one. The halo carries it.
+  std::vector<float> tau;
+  bool has_tau = false;
+
   std::uint64_t size() const { return id.size(); }
   /// Removes the halo rows (rows >= owned) of the fields a halo carries.
   void drop_halo();
@@ -57,6 +63,10 @@ struct Derivatives {
   /// load balancer's measured cost).
   bool track_cost = false;
   std::vector<std::uint32_t> candidates;
+  /// With SPS viscosity (with_tau), each row's tau / rho from this pass's velocity gradient,
+  /// 6 per row (ParticleState::tau), for the next pass.
+  bool with_tau = false;
+  std::vector<float> tau;
   void resize(std::uint64_t n) {
     ace.assign(3 * n, 0.0f);
     drho.assign(n, 0.0f);
@@ -65,6 +75,7 @@ struct Derivatives {
   void begin_pass(std::uint64_t n) {
     resize(n);
     if (track_cost) candidates.assign(n, 0);
+    if (with_tau) tau.assign(6 * n, 0.0f);
     max_ace = 0;
     max_visc = 0;
   }

@@ -30,11 +30,18 @@ add_test(NAME mpi_solver_ranks_tcp
 add_test(NAME mpi_solver_restart_2_to_3
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart 2 3 0.1)
+# Laminar + SPS viscosity: the stress is state (halo, migration, checkpoint).
+add_test(NAME mpi_solver_ranks_sps
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
+                 ${mpi_case_dir}/dambreak2d_sps_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_sps "2 3" 1.01 5)
+add_test(NAME mpi_solver_restart_sps_2_to_3
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
+                 ${mpi_case_dir}/dambreak2d_sps_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_sps 2 3 0.1)
 add_test(NAME mpi_solver_rank_failure
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_rank_failure.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/failure)
 set_tests_properties(mpi_solver_ranks_2d mpi_solver_ranks_3d mpi_solver_ranks_exclusions mpi_solver_ranks_waves mpi_solver_ranks_cost mpi_solver_ranks_tcp
-                     mpi_solver_restart_2_to_3 mpi_solver_rank_failure
+                     mpi_solver_ranks_sps mpi_solver_restart_2_to_3 mpi_solver_restart_sps_2_to_3 mpi_solver_rank_failure
                      PROPERTIES LABELS "mpi" TIMEOUT 600 PROCESSORS 2)
 
 add_executable(test_mpi_exchange test_mpi_exchange.cpp)

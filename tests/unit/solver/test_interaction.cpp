@@ -61,6 +61,14 @@ Derivatives run(ParticleState& s, const PhysicsConstants& c) {
   HotParticles hot;
   hot.fill(s, s.size(), {}, grid.origin, TestEos{c.b, c.rho0}, c.mass_fluid, c.mass_bound);
   Derivatives d;
+  if constexpr (Visc::kSps) {
+    if (!s.has_tau) {
+      s.has_tau = true;
+      s.tau.assign(6 * s.size(), 0.0f);
+    }
+    hot.fill_tau(s, s.size(), {});
+    d.with_tau = true;
+  }
   d.begin_pass(s.owned);
   const WendlandKernel<3, float> kernel(kH);
   interact<3, WendlandKernel<3, float>, Visc, Diff>(hot, cells, PassRows{}, kernel, c, d);
@@ -118,6 +126,106 @@ TEST(Interaction, LaminarViscosityOfOnePair) {
   // Lo & Shao: m 4 nu (r.gradW) / ((rho_a + rho_b)(r^2 + eta^2)) v_ab, r.gradW = F r^2.
   const double expected = c.mass_fluid * 4 * 1e-6 * f * r * r / (2000.0 * (r * r + 0.01 * kH * kH)) * 0.4;
   EXPECT_NEAR(d.ace[0], expected, 1e-5 * std::abs(expected));
+}
+
+PhysicsConstants sps_constants(double dp) {
+  PhysicsConstants c = constants();
+  c.gravity[2] = 0;
+  c.visco = 1e-6f;
+  c.sps_smag = static_cast<float>(std::pow(0.12 * dp, 2));
+  c.sps_blin = static_cast<float>((2.0 / 3.0) * 0.0066 * dp * dp);
+  return c;
+}
+
+/// tau / rho of a particle whose only velocity gradient sum is the xz one, g_xz (hand
+/// computation of Dalrymple & Rogers's stress, in double): |S|^2 = g_xz^2, nu_t = (Cs dp)^2 |S|,
+/// div v = 0, so tau_xz / rho = nu_t g_xz / rho and every diagonal term is -(2/3) CI dp^2 |S|^2 / rho.
+struct ShearStress {
+  double xz, diag;
+};
+ShearStress shear_stress(double g_xz, double dp, double rho) {
+  const double nu_t = std::pow(0.12 * dp, 2) * std::abs(g_xz);
+  return {nu_t * g_xz / rho, -(2.0 / 3.0) * 0.0066 * dp * dp * g_xz * g_xz / rho};
+}
+
+TEST(Interaction, SpsStressOfOnePair) {
+  // a and b side by side along x, moving in z at different speeds: a shear d v_z / d x.
+  const double dp = 0.01, r = 0.018;
+  const PhysicsConstants c = sps_constants(dp);
+  ParticleState s = two_particles(r, 0, 0, 0, 1000, 1000);
+  s.vel = {0, 0, 0.3f, 0, 0, -0.2f};
+  ParticleState laminar_state = s;
+  const Derivatives laminar = run<LaminarViscosity, NoDiffusion>(laminar_state, c);
+  const Derivatives first = run<LaminarSpsViscosity, NoDiffusion>(s, c);
+  // Before any stress exists the pass is the laminar one, bit for bit.
+  EXPECT_EQ(first.ace, laminar.ace);
+  EXPECT_EQ(first.drho, laminar.drho);
+  // Velocity gradient of a: -(m / rho_b) (v_a - v_b)_z F (x_a - x_b), in the xz sum.
+  const double f = wendland_f(r), m = c.mass_fluid;
+  const double g_a = -(m / 1000.0) * 0.5 * f * (-r);
+  const ShearStress t = shear_stress(g_a, dp, 1000.0);
+  const std::size_t a = s.id[0] == 0 ? 0 : 1;
+  // Tolerance: float positions (2.4e-5 relative in F, see above), squared in the diagonal.
+  EXPECT_NEAR(first.tau[6 * a + 2], t.xz, 1e-4 * std::abs(t.xz));
+  for (int k : {0, 3, 5}) EXPECT_NEAR(first.tau[6 * a + k], t.diag, 1e-4 * std::abs(t.diag));
+  for (int k : {1, 4}) EXPECT_EQ(first.tau[6 * a + k], 0.0f);
+  // b sees the same gradient (the pair is symmetric), so it has the same stress.
+  EXPECT_NEAR(first.tau[6 * (1 - a) + 2], t.xz, 1e-4 * std::abs(t.xz));
+
+  // The next pass uses that stress: m (tau_a + tau_b) . F r_ab on top of the laminar term.
+  s.tau = first.tau;
+  const Derivatives second = run<LaminarSpsViscosity, NoDiffusion>(s, c);
+  const double dx = s.pos[3 * a] - s.pos[3 * (1 - a)];
+  const double extra_x = m * 2 * t.diag * f * dx, extra_z = m * 2 * t.xz * f * dx;
+  EXPECT_NEAR(second.ace[3 * a] - laminar.ace[3 * a], extra_x, 1e-4 * std::abs(extra_x));
+  EXPECT_NEAR(second.ace[3 * a + 2] - laminar.ace[3 * a + 2], extra_z,
+              1e-4 * std::abs(extra_z) + 1e-6 * std::abs(laminar.ace[3 * a + 2]));
+  // The stress terms are antisymmetric too: momentum is conserved.
+  EXPECT_EQ(second.ace[3 * a] + second.ace[3 * (1 - a)], 0.0f);
+}
+
+TEST(Interaction, SpsStressOfAUniformShearOnALattice) {
+  // v = (gamma z, 0, 0) on a cubic lattice: at a particle with a full neighbourhood the SPH
+  // gradient gives d v_x / d z = gamma times the lattice sum -sum_b V_b F_ab (z_a - z_b)^2, which
+  // is 1 in the continuum limit. The test computes that sum itself (in double) and checks the
+  // loop's stress against it, and the sum against 1 within 0.2 % (Wendland at h = 2 dp: the
+  // lattice sum is 0.99941, its integral 1).
+  const double dp = 0.01, gamma = 4.0;
+  const PhysicsConstants c = sps_constants(dp);
+  ParticleState s;
+  const int n = 11;  // 11^3 particles, the centre one 5 dp (2.5 h) from every face
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const double z = 0.4 + k * dp;
+        s.pos.insert(s.pos.end(), {0.4 + i * dp, 0.4 + j * dp, z});
+        s.vel.insert(s.vel.end(), {static_cast<float>(gamma * (z - 0.45)), 0.0f, 0.0f});
+        s.rho.push_back(1000);
+        s.type.push_back(3);
+        s.id.push_back(s.id.size());
+        s.mk.push_back(1);
+      }
+  s.owned = s.id.size();
+  PhysicsConstants cm = c;
+  cm.mass_fluid = static_cast<float>(1000 * dp * dp * dp);  // V_b = dp^3
+  const Derivatives d = run<LaminarSpsViscosity, NoDiffusion>(s, cm);
+  const std::uint64_t centre = (n / 2) * n * n + (n / 2) * n + n / 2;
+  std::size_t a = 0;
+  while (s.id[a] != centre) ++a;
+  double moment = 0;
+  for (std::size_t b = 0; b < s.size(); ++b) {
+    const double dx = s.pos[3 * a] - s.pos[3 * b], dy = s.pos[3 * a + 1] - s.pos[3 * b + 1];
+    const double dz = s.pos[3 * a + 2] - s.pos[3 * b + 2];
+    const double rr = std::sqrt(dx * dx + dy * dy + dz * dz);
+    if (b == a || rr >= 2 * kH) continue;
+    moment -= dp * dp * dp * wendland_f(rr) * dz * dz;
+  }
+  EXPECT_NEAR(moment, 1.0, 0.002);
+  const ShearStress t = shear_stress(gamma * moment, dp, 1000.0);
+  EXPECT_NEAR(d.tau[6 * a + 2], t.xz, 1e-4 * std::abs(t.xz));
+  EXPECT_NEAR(d.tau[6 * a], t.diag, 1e-4 * std::abs(t.diag));
+  EXPECT_NEAR(d.tau[6 * a + 1], 0.0, 1e-6 * std::abs(t.xz));
+  EXPECT_NEAR(d.tau[6 * a + 4], 0.0, 1e-6 * std::abs(t.xz));
 }
 
 TEST(Interaction, FourtakasDiffusionVanishesInHydrostaticEquilibrium) {

@@ -73,6 +73,41 @@ TEST(SolverRuns, RestartGivesTheSameBitsAsAnUninterruptedRun) {
   }
 }
 
+TEST(SolverRuns, SpsViscositySameBitsForOneAndTwoThreadsAndAcrossARestart) {
+  // Laminar + SPS: each pass uses the stress of the one before, so it is state that the
+  // threads must agree on and the checkpoint must carry.
+  const std::string dir = test::fresh_dir("solver_sps");
+  std::string params = kParams;
+  params.replace(params.find(R"("Visco" value="0.05")"), 20, R"("Visco" value="1e-6")");
+  params += R"(<parameter key="ViscoTreatment" value="2"/>)";
+  const auto t = test::column_case(0.02, 0.4, 0.6, params);
+  const std::string one = test::make_run(dir + "/one", t);
+  const std::string two = test::make_run(dir + "/two", t);
+  const std::string split = test::make_run(dir + "/split", t);
+  test::solve(one, 0.06, 0.02, 1);
+  test::solve(two, 0.06, 0.02, 2);
+  test::solve(split, 0.04, 0.02, 2);
+  test::solve(split, 0.06, 0.02, 1, true);
+  expect_same_particles(test::part_path(one, 3), test::part_path(two, 3));
+  expect_same_particles(test::part_path(one, 3), test::part_path(split, 3));
+  // The stress term is live: without it (laminar alone) the flow differs.
+  std::string laminar_params = params;
+  laminar_params.replace(laminar_params.find(R"("ViscoTreatment" value="2")"), 26, R"("ViscoTreatment" value="3")");
+  const std::string laminar = test::make_run(dir + "/laminar", test::column_case(0.02, 0.4, 0.6, laminar_params));
+  test::solve(laminar, 0.06, 0.02, 1);
+  EXPECT_NE(read_particle_file(test::part_path(one, 3)).vel, read_particle_file(test::part_path(laminar, 3)).vel);
+  // A laminar checkpoint holds no stress: continuing it as an SPS case is refused, not started
+  // from zero stress without a word.
+  std::ifstream in(laminar + "/case.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t at = xml.find(R"("ViscoTreatment" value="3")");
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, 26, R"("ViscoTreatment" value="2")");
+  std::ofstream(laminar + "/case.xml") << xml;
+  EXPECT_THROW(test::solve(laminar, 0.08, 0.02, 1, true), IoError);
+}
+
 TEST(SolverRuns, ParticlesLeavingTheDomainAreExcludedWithTheirReason) {
   // Water with no floor under it falls out of the bottom of the domain.
   const std::string dir = test::fresh_dir("solver_exclusion");
