@@ -9,18 +9,26 @@
 // 2007) obey continuity with the fluid around them and keep their positions;
 // boundary-boundary pairs do not interact.
 //
-// Speed: the inner loop runs over whole contiguous neighbour ranges without branches (every
-// term is zero outside the support because the kernel gradient is, and zero for a particle
-// with itself because r_ab = v_ab = 0 and rho_b - rho_a = 0), so it vectorises
-// (`omp simd`). Determinism: the ranges and the order inside them are fixed by the (cell, id)
-// sort and the vector reduction order is fixed by the binary, so the sums, and the results,
-// are the same for any number of threads (and, with halos, of ranks).
+// Speed: for each particle a first pass over its contiguous neighbour ranges keeps the
+// candidates within the support (about a quarter of the 5^dim cells of h in 3D) with their
+// separations and r^2, in order (AVX-512 compress where the processor has it); the physics
+// then runs over those alone, without branches (zero for a particle with itself because
+// r_ab = v_ab = 0 and rho_b - rho_a = 0), so it vectorises (`omp simd`, gathers for the
+// neighbours' fields). Determinism: the ranges and the order inside them are fixed by the
+// (cell, id) sort, the compaction keeps that order and the vector reduction order is fixed by
+// the binary, so the sums, and the results, are the same for any number of threads (and, with
+// halos, of ranks).
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <vector>
+
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "neighbour/cell_list.hpp"
 #include "solver/physics/density_diffusion.hpp"
@@ -45,7 +53,78 @@ struct PassRows {
   std::span<const std::uint32_t> targets;
 };
 
-/// Computes the derivatives of the targets of `rows` into their state rows of `out` (which
+/// One thread's candidates within the support of the particle at hand: sorted positions and
+/// separations x_a - x_b (float, relative to the grid origin) and r^2, in candidate order.
+/// Sized with kSlack spare entries: the vector path stores whole vectors past the count.
+struct NeighbourBuffer {
+  static constexpr std::size_t kSlack = 16;
+  std::vector<std::uint32_t> index;
+  std::vector<float> dx, dy, dz, r2;
+  void reserve(std::size_t candidates) {
+    if (index.size() >= candidates + kSlack) return;
+    const std::size_t n = 2 * candidates + kSlack;  // grows rarely
+    index.resize(n);
+    dx.resize(n);
+    dy.resize(n);
+    dz.resize(n);
+    r2.resize(n);
+  }
+};
+
+/// Appends, from entry k of `buf`, the sorted positions in [lo, hi) closer than sqrt(support2)
+/// to (xa, ya, za), with their separations; returns the new count. Order is kept, so the sums
+/// over the buffer are the same for any thread or rank count. With AVX-512 sixteen candidates
+/// at a time (compress), else one by one without branches.
+template <int Dim>
+inline std::size_t compact_within(std::size_t lo, std::size_t hi, float xa, float ya, float za,
+                                  const float* __restrict x, const float* __restrict y,
+                                  const float* __restrict z, float support2, NeighbourBuffer& buf,
+                                  std::size_t k) {
+  std::uint32_t* __restrict out_i = buf.index.data();
+  float* __restrict out_x = buf.dx.data();
+  float* __restrict out_y = buf.dy.data();
+  float* __restrict out_z = buf.dz.data();
+  float* __restrict out_r2 = buf.r2.data();
+  std::size_t b = lo;
+#if defined(__AVX512F__)
+  const __m512 vxa = _mm512_set1_ps(xa), vya = _mm512_set1_ps(ya), vza = _mm512_set1_ps(za);
+  const __m512 vsup = _mm512_set1_ps(support2);
+  const __m512i lane = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  for (; b < hi; b += 16) {
+    // The last vector of the range is loaded under a mask (the lanes past hi read nothing).
+    const __mmask16 live = hi - b >= 16 ? __mmask16(0xFFFF) : __mmask16((1u << (hi - b)) - 1);
+    const __m512 ddx = _mm512_sub_ps(vxa, _mm512_maskz_loadu_ps(live, x + b));
+    const __m512 ddz = _mm512_sub_ps(vza, _mm512_maskz_loadu_ps(live, z + b));
+    __m512 ddy = _mm512_setzero_ps();
+    if constexpr (Dim == 3) ddy = _mm512_sub_ps(vya, _mm512_maskz_loadu_ps(live, y + b));
+    const __m512 rr = _mm512_fmadd_ps(ddz, ddz, _mm512_fmadd_ps(ddy, ddy, _mm512_mul_ps(ddx, ddx)));
+    const __mmask16 in = _mm512_mask_cmp_ps_mask(live, rr, vsup, _CMP_LT_OQ);
+    if (in == 0) continue;
+    const __m512i idx = _mm512_add_epi32(_mm512_set1_epi32(static_cast<int>(b)), lane);
+    _mm512_storeu_si512(out_i + k, _mm512_maskz_compress_epi32(in, idx));
+    _mm512_storeu_ps(out_x + k, _mm512_maskz_compress_ps(in, ddx));
+    if constexpr (Dim == 3) _mm512_storeu_ps(out_y + k, _mm512_maskz_compress_ps(in, ddy));
+    _mm512_storeu_ps(out_z + k, _mm512_maskz_compress_ps(in, ddz));
+    _mm512_storeu_ps(out_r2 + k, _mm512_maskz_compress_ps(in, rr));
+    k += static_cast<std::size_t>(__builtin_popcount(in));
+  }
+#else
+  for (; b < hi; ++b) {
+    const float ddx = xa - x[b], ddz = za - z[b];
+    const float ddy = Dim == 3 ? ya - y[b] : 0.0f;
+    const float rr = ddx * ddx + ddy * ddy + ddz * ddz;
+    out_i[k] = static_cast<std::uint32_t>(b);
+    out_x[k] = ddx;
+    if constexpr (Dim == 3) out_y[k] = ddy;
+    out_z[k] = ddz;
+    out_r2[k] = rr;
+    k += rr < support2 ? 1 : 0;
+  }
+#endif
+  return k;
+}
+
+/// Computes the derivatives of the targets of `rows`/// Computes the derivatives of the targets of `rows` into their state rows of `out` (which
 /// must hold them) and raises out.max_ace / out.max_visc.
 template <int Dim, class Kernel, class Viscosity, class Diffusion>
 void interact(const HotParticles& hp, const CellList& cells, const PassRows& rows,
@@ -82,47 +161,56 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   float max_ace = 0, max_visc = -std::numeric_limits<float>::max();
   std::uint64_t pairs = 0;
 
-#pragma omp parallel for schedule(dynamic, 256) reduction(max : max_ace, max_visc) reduction(+ : pairs)
-  for (std::int64_t ai = 0; ai < n; ++ai) {
-    const std::size_t a = targets ? targets[ai] : static_cast<std::size_t>(ai);
-    const std::size_t row = row_of ? row_of[a] : a;
-    const bool a_bound = bound[a] != 0.0f;
-    const float xa = x[a], ya = y[a], za = z[a];
-    const float vxa = vx[a], vya = vy[a], vza = vz[a];
-    const float rho_a = rho[a], press_a = press[a], inv_rho_a = inv_rho[a];
-    float ax = 0, ay = 0, az = 0, drho = 0;
-    // SPS: the particle's own tau / rho, and its velocity gradient sums (see LaminarSpsViscosity).
-    float ta0 = 0, ta1 = 0, ta2 = 0, ta3 = 0, ta4 = 0, ta5 = 0;
-    float g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0;
-    if constexpr (Viscosity::kSps) {
-      ta0 = t0[a], ta1 = t1[a], ta2 = t2[a], ta3 = t3[a], ta4 = t4[a], ta5 = t5[a];
-    }
-    float visc = -std::numeric_limits<float>::max();
-    std::uint64_t near = 0;
-    // The neighbour ranges first (one per row of cells: at most 25 with cells of h), then
-    // plain loops over them: the accumulators and array pointers stay local, which the
-    // vectoriser needs.
-    std::uint32_t range_lo[25], range_hi[25];
-    int ranges = 0;
-    cells.for_each_neighbour_range(cell_of[a], [&](auto first, auto last) {
-      range_lo[ranges] = static_cast<std::uint32_t>(first);
-      range_hi[ranges] = static_cast<std::uint32_t>(last);
-      ++ranges;
-    });
-    if (cost) {
+#pragma omp parallel
+  {
+    NeighbourBuffer buf;  // this thread's
+#pragma omp for schedule(dynamic, 256) reduction(max : max_ace, max_visc) reduction(+ : pairs)
+    for (std::int64_t ai = 0; ai < n; ++ai) {
+      const std::size_t a = targets ? targets[ai] : static_cast<std::size_t>(ai);
+      const std::size_t row = row_of ? row_of[a] : a;
+      const bool a_bound = bound[a] != 0.0f;
+      const float xa = x[a], ya = y[a], za = z[a];
+      const float vxa = vx[a], vya = vy[a], vza = vz[a];
+      const float rho_a = rho[a], press_a = press[a], inv_rho_a = inv_rho[a];
+      float ax = 0, ay = 0, az = 0, drho = 0;
+      // SPS: the particle's own tau / rho, and its velocity gradient sums (see LaminarSpsViscosity).
+      float ta0 = 0, ta1 = 0, ta2 = 0, ta3 = 0, ta4 = 0, ta5 = 0;
+      float g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0;
+      if constexpr (Viscosity::kSps) {
+        ta0 = t0[a], ta1 = t1[a], ta2 = t2[a], ta3 = t3[a], ta4 = t4[a], ta5 = t5[a];
+      }
+      float visc = -std::numeric_limits<float>::max();
+      // The neighbour ranges (one per row of cells: at most 25 with cells of h), then the
+      // candidates within the support, compacted in their order (about a quarter of them in
+      // 3D), with their separations; the sums run over those alone.
+      std::uint32_t range_lo[25], range_hi[25];
+      int ranges = 0;
       std::uint32_t visited = 0;
-      for (int q = 0; q < ranges; ++q) visited += range_hi[q] - range_lo[q];
-      cost[row] = visited;
-    }
-    for (int q = 0; q < ranges; ++q) {
-      const std::size_t lo = range_lo[q], hi = range_hi[q];
+      cells.for_each_neighbour_range(cell_of[a], [&](auto first, auto last) {
+        range_lo[ranges] = static_cast<std::uint32_t>(first);
+        range_hi[ranges] = static_cast<std::uint32_t>(last);
+        visited += range_hi[ranges] - range_lo[ranges];
+        ++ranges;
+      });
+      if (cost) cost[row] = visited;
+      buf.reserve(visited);
+      std::size_t k = 0;
+      for (int q = 0; q < ranges; ++q)
+        k = compact_within<Dim>(range_lo[q], range_hi[q], xa, ya, za, x, y, z, support2, buf, k);
+      const std::uint32_t* __restrict nb = buf.index.data();
+      const float* __restrict bdx = buf.dx.data();
+      const float* __restrict bdy = buf.dy.data();
+      const float* __restrict bdz = buf.dz.data();
+      const float* __restrict br2 = buf.r2.data();
+      pairs += k > 0 ? k - 1 : 0;  // less the particle itself
       if (a_bound) {
         // A boundary particle: continuity (and full density diffusion) with fluid neighbours.
 #pragma omp simd reduction(+ : drho)
-        for (std::size_t b = lo; b < hi; ++b) {
-          const float dx = xa - x[b], dz = za - z[b];
-          const float dy = Dim == 3 ? ya - y[b] : 0.0f;
-          const float r2 = dx * dx + dy * dy + dz * dz;
+        for (std::size_t j = 0; j < k; ++j) {
+          const std::uint32_t b = nb[j];
+          const float dx = bdx[j], dz = bdz[j];
+          const float dy = Dim == 3 ? bdy[j] : 0.0f;
+          const float r2 = br2[j];
           const float f = kernel.grad_factor(std::sqrt(r2)) * fluid[b];
           const float dot = (vxa - vx[b]) * dx + (Dim == 3 ? (vya - vy[b]) * dy : 0.0f) + (vza - vz[b]) * dz;
           float d = mass[b] * f * dot;
@@ -131,13 +219,17 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           }
           drho += d;
         }
+        out.drho[row] = drho;
+        float* ace = out.ace.data() + 3 * row;
+        ace[0] = ace[1] = ace[2] = 0;
         continue;
       }
-#pragma omp simd reduction(+ : ax, ay, az, drho, near, g0, g1, g2, g3, g4, g5) reduction(max : visc)
-      for (std::size_t b = lo; b < hi; ++b) {
-        const float dx = xa - x[b], dz = za - z[b];
-        const float dy = Dim == 3 ? ya - y[b] : 0.0f;
-        const float r2 = dx * dx + dy * dy + dz * dz;
+#pragma omp simd reduction(+ : ax, ay, az, drho, g0, g1, g2, g3, g4, g5) reduction(max : visc)
+      for (std::size_t j = 0; j < k; ++j) {
+        const std::uint32_t b = nb[j];
+        const float dx = bdx[j], dz = bdz[j];
+        const float dy = Dim == 3 ? bdy[j] : 0.0f;
+        const float r2 = br2[j];
         const float f = kernel.grad_factor(std::sqrt(r2));
         const float dvx = vxa - vx[b], dvz = vza - vz[b];
         const float dvy = Dim == 3 ? vya - vy[b] : 0.0f;
@@ -173,26 +265,19 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           g4 += uy * frz + uz * fry;
           g5 += uz * frz;
         }
-        const bool inside = r2 < support2;
-        visc = std::max(visc, inside ? dot * inv_r2_eta2 : -std::numeric_limits<float>::max());
-        near += inside ? 1u : 0u;
+        visc = std::max(visc, dot * inv_r2_eta2);
       }
-    }
-    pairs += near > 0 ? near - 1 : 0;  // less the particle itself
-    out.drho[row] = drho;
-    float* ace = out.ace.data() + 3 * row;
-    if (a_bound) {
-      ace[0] = ace[1] = ace[2] = 0;
-      continue;
-    }
-    ace[0] = ax + c.gravity[0];
-    ace[1] = Dim == 3 ? ay + c.gravity[1] : 0.0f;
-    ace[2] = az + c.gravity[2];
-    max_ace = std::max(max_ace, std::sqrt(ace[0] * ace[0] + ace[1] * ace[1] + ace[2] * ace[2]));
-    max_visc = std::max(max_visc, visc);
-    if constexpr (Viscosity::kSps) {
-      const float grad[6] = {g0, g1, g2, g3, g4, g5};
-      viscosity.stress(grad, rho_a, out.tau.data() + 6 * row);  // boundary rows keep tau 0
+      out.drho[row] = drho;
+      float* ace = out.ace.data() + 3 * row;
+      ace[0] = ax + c.gravity[0];
+      ace[1] = Dim == 3 ? ay + c.gravity[1] : 0.0f;
+      ace[2] = az + c.gravity[2];
+      max_ace = std::max(max_ace, std::sqrt(ace[0] * ace[0] + ace[1] * ace[1] + ace[2] * ace[2]));
+      max_visc = std::max(max_visc, visc);
+      if constexpr (Viscosity::kSps) {
+        const float grad[6] = {g0, g1, g2, g3, g4, g5};
+        viscosity.stress(grad, rho_a, out.tau.data() + 6 * row);  // boundary rows keep tau 0
+      }
     }
   }
   out.max_ace = std::max(out.max_ace, max_ace);
