@@ -187,6 +187,10 @@ void BasicCellList<Index>::build(const CellGrid& grid, std::span<const double> p
       cell_sorted[k] = static_cast<std::uint64_t>(c);
     }
   }
+  // The scratch goes back: it would otherwise stay allocated through the rest of the step,
+  // output included, for one allocation per build saved.
+  std::vector<SortKey>().swap(keys_);
+  std::vector<Index>().swap(chunk_offsets_);
 }
 
 template class BasicCellList<std::uint32_t>;

@@ -25,8 +25,8 @@ namespace sph {
 /// to 2^32 - 1 particles, the most one process holds in practice, at half the memory;
 /// std::uint64_t (CellList64) for more. Cell indices are always 64-bit. Memory, kept between
 /// builds: order N Index + cell of each sorted particle N x 8 bytes + offsets (ncells + 1)
-/// Index, and scratch of N x 16 bytes plus ncells Index per counting chunk (at most one chunk
-/// per thread, fewer when the grid has more cells than particles).
+/// Index; during a build only, scratch of N x 16 bytes plus ncells Index per counting chunk
+/// (at most one chunk per thread, fewer when the grid has more cells than particles).
 template <class Index>
 class BasicCellList {
  public:

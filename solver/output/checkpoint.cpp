@@ -63,6 +63,13 @@ HistoryFlags history_on_any_rank(const ParticleState& s, const IoComm& comm, std
   return all;
 }
 
+/// True when `order` is 0, 1, 2, ...: the rows are in id order already.
+bool is_identity(const std::vector<std::uint64_t>& order) {
+  for (std::size_t k = 0; k < order.size(); ++k)
+    if (order[k] != k) return false;
+  return true;
+}
+
 /// Rows `order` of a `Width`-per-row array.
 template <class T, int Width>
 std::vector<T> gather(const std::vector<T>& v, const std::vector<std::uint64_t>& order) {
@@ -70,6 +77,15 @@ std::vector<T> gather(const std::vector<T>& v, const std::vector<std::uint64_t>&
   for (std::size_t k = 0; k < order.size(); ++k)
     for (int c = 0; c < Width; ++c) out[Width * k + c] = v[Width * order[k] + c];
   return out;
+}
+
+/// The rows of `v` in id order: `v` itself when they are (in_order), else a copy in `scratch`.
+template <class T, int Width>
+const T* in_id_order(const std::vector<T>& v, const std::vector<std::uint64_t>& order, bool in_order,
+                     std::vector<T>& scratch) {
+  if (in_order) return v.data();
+  scratch = gather<T, Width>(v, order);
+  return scratch.data();
 }
 
 /// Why `s` cannot be checkpointed ("" when it can): every array must hold the owned rows.
@@ -92,8 +108,23 @@ std::string check_state(const ParticleState& s) {
   return {};
 }
 
-ParticleArrays rows_in_order(const ParticleState& s, const std::vector<std::uint64_t>& order) {
+/// The particle datasets' rows in id order: moved out of `s` when they are in that order
+/// (what the solver passes), copied otherwise.
+ParticleArrays rows_in_order(ParticleState& s, const std::vector<std::uint64_t>& order) {
   ParticleArrays a;
+  if (is_identity(order)) {
+    const auto take = [&](auto& v, std::size_t width) {
+      v.resize(width * s.owned);  // drops halo rows, if any
+      return std::move(v);
+    };
+    a.id = take(s.id, 1);
+    a.type = take(s.type, 1);
+    a.mk = take(s.mk, 1);
+    a.pos = take(s.pos, 3);
+    a.vel = take(s.vel, 3);
+    a.rho = take(s.rho, 1);
+    return a;
+  }
   a.id = gather<std::uint64_t, 1>(s.id, order);
   a.type = gather<std::uint8_t, 1>(s.type, order);
   a.mk = gather<std::uint16_t, 1>(s.mk, order);
@@ -107,6 +138,9 @@ ParticleArrays rows_in_order(const ParticleState& s, const std::vector<std::uint
 void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64_t>& order,
                   HistoryFlags history, h5::Rows rows, const IoComm& comm) {
   const ParticleState& s = c.state;
+  const bool in_order = is_identity(order);
+  std::vector<double> scratch_d;
+  std::vector<float> scratch_f;
   h5::write_attribute(file, "checkpoint_version", H5T_STD_I32LE, H5T_NATIVE_INT,
                       &kCheckpointVersion);
   h5::write_attribute(file, "next_part", H5T_STD_I32LE, H5T_NATIVE_INT, &c.next_part);
@@ -118,16 +152,16 @@ void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64
   // A rank without rows may have an empty array where the others have one: it writes none.
   if (history.pos_prev)
     h5::write_rows(file, {"pos_prev", H5T_NATIVE_DOUBLE, 3}, H5T_IEEE_F64LE, rows,
-                   gather<double, 3>(s.pos_prev, order).data(), comm);
+                   in_id_order<double, 3>(s.pos_prev, order, in_order, scratch_d), comm);
   if (history.vel_prev)
     h5::write_rows(file, {"vel_prev", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows,
-                   gather<float, 3>(s.vel_prev, order).data(), comm);
+                   in_id_order<float, 3>(s.vel_prev, order, in_order, scratch_f), comm);
   if (history.rho_prev)
     h5::write_rows(file, {"rho_prev", H5T_NATIVE_FLOAT, 1}, H5T_IEEE_F32LE, rows,
-                   gather<float, 1>(s.rho_prev, order).data(), comm);
+                   in_id_order<float, 1>(s.rho_prev, order, in_order, scratch_f), comm);
   if (history.tau)
     h5::write_rows(file, {"sps_tau", H5T_NATIVE_FLOAT, 6}, H5T_IEEE_F32LE, rows,
-                   gather<float, 6>(s.tau, order).data(), comm);
+                   in_id_order<float, 6>(s.tau, order, in_order, scratch_f), comm);
   h5::Id group = h5::create_group(file, "excluded");
   write_excluded_table(group.get(), c.excluded, comm);
 }
@@ -186,7 +220,7 @@ RowSlab even_slab(std::uint64_t total, int rank, int ranks) {
 }  // namespace
 
 void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
-                      const Checkpoint& c, std::uint64_t offset, const IoComm& comm) {
+                      Checkpoint c, std::uint64_t offset, const IoComm& comm) {
   const std::string path = checkpoint_path(rundir);
   h5::silence_errors();
   std::string problem = check_state(c.state);

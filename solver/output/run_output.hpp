@@ -90,7 +90,7 @@ struct Checkpoint {
 /// rank order. A history array is allocated on all ranks or none (a rank without rows may
 /// leave it empty). c.excluded is the same full list on every rank (checked).
 void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
-                      const Checkpoint& c, std::uint64_t offset = 0,
+                      Checkpoint c, std::uint64_t offset = 0,
                       const IoComm& comm = IoComm::serial());
 /// Reads RUNDIR/checkpoint.h5, validating it; an IoError says what is wrong. `header`, when
 /// given, receives the file's particle header (the constants the run was written with).

@@ -342,7 +342,8 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
                                  std::uint64_t* offset, bool with_history) {
   const int n = comm_size(comm), me = comm_rank(comm);
   if (n == 1) {
-    // One rank: a permutation by id, without the records (less memory at output time).
+    // One rank: each array gathered straight into id order, without the records or a second
+    // copy (the least memory at output time).
     std::vector<std::uint32_t> order(s.owned);
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
@@ -350,7 +351,14 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
     out.owned = s.owned;
     const auto rows = [&](const auto& v, std::size_t width) {
       using T = typename std::decay_t<decltype(v)>::value_type;
-      return std::vector<T>(v.begin(), v.begin() + static_cast<long>(std::min(v.size(), width * s.owned)));
+      std::vector<T> g;
+      if (v.size() < width * s.owned) return g;  // an array this run does not keep
+      g.resize(width * s.owned);
+      const std::int64_t n = static_cast<std::int64_t>(s.owned);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t k = 0; k < n; ++k)
+        for (std::size_t c = 0; c < width; ++c) g[width * k + c] = v[width * order[k] + c];
+      return g;
     };
     out.pos = rows(s.pos, 3);
     out.vel = rows(s.vel, 3);
@@ -367,7 +375,6 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
       out.has_tau = s.has_tau;
       out.tau = rows(s.tau, 6);
     }
-    out.permute(order);
     *offset = 0;
     return out;
   }

@@ -568,7 +568,7 @@ void Simulation::write_checkpoint_now() {
   std::uint64_t offset = 0;
   c.state = redistribute_by_id(state_, id_end_, comm_, &offset);
   c.excluded = excluded_;
-  write_checkpoint(options_.rundir, header_, c, offset, IoComm::over(comm_));
+  write_checkpoint(options_.rundir, header_, std::move(c), offset, IoComm::over(comm_));
 }
 
 RunResult Simulation::run() {
