@@ -6,6 +6,8 @@
 # fraction of passes whose halo had arrived when the interior work ended, and the cost of a
 # rebalance (a run that repartitions after every step, --balance-tolerance 1.0).
 #   bench/mpi_throughput.sh [BUILD_DIR] [STEPS] [REPEAT]
+# SOLVER_OPTIONS (environment) adds solver options to the 2-rank runs (for example
+# "--balance-weight cost --balance-tolerance 1.03").
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$here/build/release}
@@ -30,7 +32,9 @@ one=() two=()
 for ((k = 0; k < repeat; k++)); do
   mpiexec -n 1 --bind-to none "$build/solver/solver" "$work/run" -q --threads 2 --steps "$steps" --tout 1000
   one+=("$(figures)")
-  mpiexec -n 2 --bind-to none "$build/solver/solver" "$work/run" -q --threads 1 --steps "$steps" --tout 1000
+  # shellcheck disable=SC2086  # SOLVER_OPTIONS is a list of words
+  mpiexec -n 2 --bind-to none "$build/solver/solver" "$work/run" -q --threads 1 --steps "$steps" --tout 1000 \
+    ${SOLVER_OPTIONS:-}
   two+=("$(figures)")
 done
 median() { printf '%s\n' "$@" | sort -t'|' -k1,1g | sed -n "$((($# + 1) / 2))p"; }

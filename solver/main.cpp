@@ -31,8 +31,9 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   std::string weight = "particles";
   app.add_option("--balance-weight", weight,
-                 "what the partition balances: particles (count per block) or cost (candidate "
-                 "neighbours the last pass visited per block, measured)")
+                 "what the partition balances: particles (count per block) or cost (the last "
+                 "pass's work per block, measured: neighbours within the support plus an eighth "
+                 "of the candidates examined)")
       ->check(CLI::IsMember({"particles", "cost"}));
   app.add_flag("--restart", o.restart, "continue from RUNDIR/checkpoint.h5 (any number of ranks)");
   app.add_flag("-q,--quiet", o.quiet, "no progress line and no log echo");

@@ -192,11 +192,13 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         visited += range_hi[ranges] - range_lo[ranges];
         ++ranges;
       });
-      if (cost) cost[row] = visited;
       buf.reserve(visited);
       std::size_t k = 0;
       for (int q = 0; q < ranges; ++q)
         k = compact_within<Dim>(range_lo[q], range_hi[q], xa, ya, za, x, y, z, support2, buf, k);
+      // The work of this row: each kept neighbour costs the body's ~75 operations and its
+      // gathers, each candidate the first pass's ~8 (in kept-neighbour units, an eighth).
+      if (cost) cost[row] = static_cast<std::uint32_t>(k + visited / 8);
       const std::uint32_t* __restrict nb = buf.index.data();
       const float* __restrict bdx = buf.dx.data();
       const float* __restrict bdy = buf.dy.data();

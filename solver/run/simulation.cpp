@@ -236,7 +236,7 @@ void Simulation::load() {
 }
 
 double Simulation::particle_load(std::size_t r) const {
-  // The measured cost of the last pass (candidates visited, at least 1), when asked for and
+  // The measured cost of the last pass (Derivatives::candidates, at least 1), when asked for and
   // known for this row; otherwise one per particle.
   if (!options_.balance_by_cost || derivatives_.candidates.size() != state_.owned) return 1.0;
   return std::max<double>(1.0, derivatives_.candidates[r]);

@@ -59,8 +59,8 @@ struct Derivatives {
   std::vector<float> drho;  ///< drho/dt
   float max_ace = 0;        ///< max |ace| over fluid particles (force condition on dt)
   float max_visc = 0;       ///< max over pairs of h |v.r| / (r^2 + eta^2) (viscous condition)
-  /// With track_cost, the candidate neighbours each row's sum visited (the loop's work, the
-  /// load balancer's measured cost).
+  /// With track_cost, each row's work in the last pass: its neighbours within the support plus
+  /// an eighth of the candidates it examined (the load balancer's measured cost).
   bool track_cost = false;
   std::vector<std::uint32_t> candidates;
   /// With SPS viscosity (with_tau), each row's tau / rho from this pass's velocity gradient,

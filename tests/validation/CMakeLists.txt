@@ -48,7 +48,7 @@ set_tests_properties(validation_dambreak2d_dp02 validation_dambreak2d_dp01
                                 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 
 # SPHERIC Test 2 (3D dam break on a box, Kleefsman et al. 2005) at dp 0.02, t = 0 to 1.5 s
-# (docs/VALIDATION_SPHERIC.md). Thresholds catch a wrong flow, not resolution effects: arrival
+# (docs/VALIDATION.md, "SPHERIC Test 2"). Thresholds catch a wrong flow, not resolution effects: arrival
 # of the front at H3, H2, H1 and the time of the filtered P1 peak within 0.1 s (0.3-0.5 m of
 # front travel at 3-5 m/s); RMS of each water height and the H4 minimum within 0.05 m (2.5 dp,
 # 9 % of the column); filtered P1 peak within a factor 2 of the experiment's; at most 1 % of
