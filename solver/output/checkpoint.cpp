@@ -111,20 +111,11 @@ std::string check_state(const ParticleState& s) {
 /// The particle datasets' rows in id order: moved out of `s` when they are in that order
 /// (what the solver passes), copied otherwise.
 ParticleArrays rows_in_order(ParticleState& s, const std::vector<std::uint64_t>& order) {
-  ParticleArrays a;
   if (is_identity(order)) {
-    const auto take = [&](auto& v, std::size_t width) {
-      v.resize(width * s.owned);  // drops halo rows, if any
-      return std::move(v);
-    };
-    a.id = take(s.id, 1);
-    a.type = take(s.type, 1);
-    a.mk = take(s.mk, 1);
-    a.pos = take(s.pos, 3);
-    a.vel = take(s.vel, 3);
-    a.rho = take(s.rho, 1);
-    return a;
+    s.drop_halo();
+    return take_arrays(std::move(s));  // the history arrays stay in s for write_extras
   }
+  ParticleArrays a;
   a.id = gather<std::uint64_t, 1>(s.id, order);
   a.type = gather<std::uint8_t, 1>(s.type, order);
   a.mk = gather<std::uint16_t, 1>(s.mk, order);

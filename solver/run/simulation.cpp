@@ -34,17 +34,6 @@ std::string format(const char* fmt, auto... args) {
 }
 
 /// The particle file arrays of a state's owned rows (moved out of it).
-ParticleArrays take_arrays(ParticleState&& s) {
-  ParticleArrays a;
-  a.pos = std::move(s.pos);
-  a.vel = std::move(s.vel);
-  a.rho = std::move(s.rho);
-  a.type = std::move(s.type);
-  a.id = std::move(s.id);
-  a.mk = std::move(s.mk);
-  return a;
-}
-
 /// Rank r of n reads rows [r T / n, (r + 1) T / n).
 RowSlab even_slab(std::uint64_t total, int rank, int ranks) {
   const auto at = [&](int r) {

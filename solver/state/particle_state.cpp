@@ -88,6 +88,17 @@ ParticleState state_from_arrays(ParticleArrays&& a) {
   return s;
 }
 
+ParticleArrays take_arrays(ParticleState&& s) {
+  ParticleArrays a;
+  a.pos = std::move(s.pos);
+  a.vel = std::move(s.vel);
+  a.rho = std::move(s.rho);
+  a.type = std::move(s.type);
+  a.id = std::move(s.id);
+  a.mk = std::move(s.mk);
+  return a;
+}
+
 ParticleArrays arrays_in_id_order(const ParticleState& s) {
   std::vector<std::uint32_t> order(s.owned);
   std::iota(order.begin(), order.end(), 0u);

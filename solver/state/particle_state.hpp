@@ -50,6 +50,9 @@ struct ParticleState {
 
 /// The particles of a run-directory file as a state (owned = all).
 ParticleState state_from_arrays(ParticleArrays&& a);
+/// The inverse: the particle fields of `s` moved out, every row as it is (drop_halo() first
+/// for the owned rows alone).
+ParticleArrays take_arrays(ParticleState&& s);
 /// The owned particles in id order, as written to part files.
 ParticleArrays arrays_in_id_order(const ParticleState& s);
 

@@ -162,9 +162,9 @@ def main():
     check = set(a.check.split(",")) if a.check else set()
     rows, results, ok = [], {}, True
     for name, theory_file in zip(a.gauges.split(","), a.theory.split(",")):
-        t, z = read_columns(run / "gauges" / (name + ".csv"), [0, 3])
+        t, xs, z = read_columns(run / "gauges" / (name + ".csv"), [0, 1, 3])
         tt, eta_t = read_columns(run / theory_file, ["time_s", "elevation_m"])
-        x = float(read_columns(run / "gauges" / (name + ".csv"), [1])[0][0])
+        x = float(xs[0])
         m = analyse(t, z, a.t0, a.t1, a.segment, fp)
         th = analyse(tt, eta_t, a.t0, a.t1, a.segment, fp)
         err_hs, err_th = m["hm0"] / hs - 1, m["hm0"] / th["hm0"] - 1
