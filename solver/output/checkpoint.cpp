@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <numeric>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -108,13 +109,9 @@ std::string check_state(const ParticleState& s) {
   return {};
 }
 
-/// The particle datasets' rows in id order: moved out of `s` when they are in that order
-/// (what the solver passes), copied otherwise.
-ParticleArrays rows_in_order(ParticleState& s, const std::vector<std::uint64_t>& order) {
-  if (is_identity(order)) {
-    s.drop_halo();
-    return take_arrays(std::move(s));  // the history arrays stay in s for write_extras
-  }
+/// The particle datasets' rows in id order, copied (the solver's states are in id order
+/// already and are lent instead, see write_checkpoint).
+ParticleArrays rows_in_order(const ParticleState& s, const std::vector<std::uint64_t>& order) {
   ParticleArrays a;
   a.id = gather<std::uint64_t, 1>(s.id, order);
   a.type = gather<std::uint8_t, 1>(s.type, order);
@@ -211,7 +208,7 @@ RowSlab even_slab(std::uint64_t total, int rank, int ranks) {
 }  // namespace
 
 void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
-                      Checkpoint c, std::uint64_t offset, const IoComm& comm) {
+                      Checkpoint& c, std::uint64_t offset, const IoComm& comm) {
   const std::string path = checkpoint_path(rundir);
   h5::silence_errors();
   std::string problem = check_state(c.state);
@@ -219,7 +216,17 @@ void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
   problem = h5::agree(comm, problem, comm.parallel);
   if (!problem.empty()) throw IoError(path, "not written: " + problem);
   const std::vector<std::uint64_t> order = id_order(c.state);
-  const ParticleArrays rows = rows_in_order(c.state, order);
+  // Rows in id order are lent to the writer as they are (the state's own arrays, after
+  // dropping the halo); others are copied into that order.
+  std::optional<LentArrays> lent;
+  ParticleArrays copied;
+  if (is_identity(order)) {
+    c.state.drop_halo();
+    lent.emplace(c.state);
+  } else {
+    copied = rows_in_order(c.state, order);
+  }
+  const ParticleArrays& rows = lent ? lent->rows() : copied;
   ParticleFileHeader header = base;
   header.time = c.time;
   header.step = c.step;

@@ -89,9 +89,16 @@ struct Checkpoint {
 /// which are rows [offset, offset + c.state.owned) of the file; the slabs tile the file in
 /// rank order. A history array is allocated on all ranks or none (a rank without rows may
 /// leave it empty). c.excluded is the same full list on every rank (checked).
+/// The state's rows are written as they are when they are in id order (its arrays are lent to
+/// the writer and back: c.state is unchanged, its halo dropped), through a copy otherwise.
 void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
-                      Checkpoint c, std::uint64_t offset = 0,
+                      Checkpoint& c, std::uint64_t offset = 0,
                       const IoComm& comm = IoComm::serial());
+inline void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
+                             Checkpoint&& c, std::uint64_t offset = 0,
+                             const IoComm& comm = IoComm::serial()) {
+  write_checkpoint(rundir, base, c, offset, comm);
+}
 /// Reads RUNDIR/checkpoint.h5, validating it; an IoError says what is wrong. `header`, when
 /// given, receives the file's particle header (the constants the run was written with).
 /// Serial: every row, in id order. Parallel (collective): rank r of N gets the even slab

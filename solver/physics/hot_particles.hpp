@@ -19,9 +19,7 @@ struct HotParticles {
   std::vector<float> vx, vy, vz;
   std::vector<float> rho, press;
   std::vector<float> inv_rho;     ///< 1 / rho: the loop multiplies instead of dividing
-  std::vector<float> mass;        ///< m_b
-  std::vector<float> bound;       ///< 1 boundary, 0 fluid
-  std::vector<float> fluid;       ///< 1 - bound
+  std::vector<float> bound;       ///< 1 boundary, 0 fluid (the mass and 1 - bound follow from it)
   /// SPS viscosity only: tau / rho per component (xx xy xz yy yz zz), from ParticleState::tau.
   std::vector<float> tau[6];
 
@@ -42,9 +40,9 @@ struct HotParticles {
   /// empty); `pressure(rho)` gives P.
   template <class Eos>
   void fill(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, const Vec3& origin,
-            const Eos& eos, float mass_fluid, float mass_bound) {
+            const Eos& eos) {
     const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
-    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &press, &inv_rho, &mass, &bound, &fluid}) v->resize(n);
+    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &press, &inv_rho, &bound}) v->resize(n);
     const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
@@ -59,10 +57,7 @@ struct HotParticles {
       rho[k] = s.rho[r];
       inv_rho[k] = 1.0f / s.rho[r];
       press[k] = eos.pressure(s.rho[r]);
-      const bool is_fluid = s.type[r] == 3;
-      mass[k] = is_fluid ? mass_fluid : mass_bound;
-      bound[k] = is_fluid ? 0.0f : 1.0f;
-      fluid[k] = is_fluid ? 1.0f : 0.0f;
+      bound[k] = s.type[r] == 3 ? 0.0f : 1.0f;
     }
   }
 };

@@ -146,9 +146,10 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const float* __restrict rho = hp.rho.data();
   const float* __restrict press = hp.press.data();
   const float* __restrict inv_rho = hp.inv_rho.data();
-  const float* __restrict mass = hp.mass.data();
   const float* __restrict bound = hp.bound.data();
-  const float* __restrict fluid = hp.fluid.data();
+  // A neighbour's mass and fluid flag follow from its boundary flag (exact selects): two
+  // fewer gathers per neighbour than loading them.
+  const float mass_fluid = c.mass_fluid, mass_bound = c.mass_bound;
   // SPS viscosity: tau / rho of the neighbours (zero for boundary particles).
   const float* __restrict t0 = Viscosity::kSps ? hp.tau[0].data() : nullptr;
   const float* __restrict t1 = Viscosity::kSps ? hp.tau[1].data() : nullptr;
@@ -213,11 +214,12 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           const float dx = bdx[j], dz = bdz[j];
           const float dy = Dim == 3 ? bdy[j] : 0.0f;
           const float r2 = br2[j];
-          const float f = kernel.grad_factor(std::sqrt(r2)) * fluid[b];
+          // Boundary neighbours drop out (f = 0), so the mass is the fluid's.
+          const float f = kernel.grad_factor(std::sqrt(r2)) * (1.0f - bound[b]);
           const float dot = (vxa - vx[b]) * dx + (Dim == 3 ? (vya - vy[b]) * dy : 0.0f) + (vza - vz[b]) * dz;
-          float d = mass[b] * f * dot;
+          float d = mass_fluid * f * dot;
           if constexpr (Diffusion::kActive && Diffusion::kFull) {
-            d += diffusion.term(rho[b] - rho_a, dz, f * r2, 1.0f / (r2 + eta2), mass[b] * inv_rho[b], 1.0f);
+            d += diffusion.term(rho[b] - rho_a, dz, f * r2, 1.0f / (r2 + eta2), mass_fluid * inv_rho[b], 1.0f);
           }
           drho += d;
         }
@@ -236,18 +238,19 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         const float dvx = vxa - vx[b], dvz = vza - vz[b];
         const float dvy = Dim == 3 ? vya - vy[b] : 0.0f;
         const float dot = dvx * dx + dvy * dy + dvz * dz;
-        const float m = mass[b], rho_b = rho[b], inv_rho_b = inv_rho[b];
+        const float bound_b = bound[b];
+        const float m = bound_b != 0.0f ? mass_bound : mass_fluid, rho_b = rho[b], inv_rho_b = inv_rho[b];
         const float r2_eta2 = r2 + eta2;
         const float inv_r2_eta2 = 1.0f / r2_eta2;
         float d = m * f * dot;
         if constexpr (Diffusion::kActive) {
-          const float pair = Diffusion::kFull ? 1.0f : fluid[b];
+          const float pair = Diffusion::kFull ? 1.0f : 1.0f - bound_b;
           d += diffusion.term(rho_b - rho_a, dz, f * r2, inv_r2_eta2, m * inv_rho_b, pair);
         }
         drho += d;
         const float prs = -m * (press_a + press[b]) * (inv_rho_a * inv_rho_b) * f;
-        const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, bound[b]);
-        const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, bound[b]);
+        const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, bound_b);
+        const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, bound_b);
         ax += g * dx + v * dvx;
         ay += g * dy + v * dvy;
         az += g * dz + v * dvz;

@@ -28,9 +28,9 @@ class InteractorImpl final : public Interactor {
     // grid's on every rank, so a particle's float coordinates are the same everywhere.
     const Vec3 origin = cells.grid().origin;
     if (gamma7_) {
-      hot_.fill(s, cells.size(), row_of_sorted, origin, eos7_, c_.mass_fluid, c_.mass_bound);
+      hot_.fill(s, cells.size(), row_of_sorted, origin, eos7_);
     } else {
-      hot_.fill(s, cells.size(), row_of_sorted, origin, eos_any_, c_.mass_fluid, c_.mass_bound);
+      hot_.fill(s, cells.size(), row_of_sorted, origin, eos_any_);
     }
     if constexpr (Viscosity::kSps) {
       if (!s.has_tau) throw Error("Interactor::load: SPS viscosity needs the particles' tau (ParticleState::has_tau)");
@@ -44,6 +44,7 @@ class InteractorImpl final : public Interactor {
       throw Error("Interactor::compute: SPS viscosity needs Derivatives::with_tau before begin_pass()");
     interact<Dim, Kernel, Viscosity, Diffusion>(hot_, cells, rows, kernel_, c_, out, count);
   }
+  void release() override { hot_ = HotParticles{}; }
   const PhysicsConstants& constants() const override { return c_; }
 
  private:

@@ -34,6 +34,9 @@ class Interactor {
     load(s, cells, {});
     compute(cells, PassRows{}, out, count);
   }
+  /// Frees the loop's arrays (the next load() allocates them again): between steps they hold
+  /// nothing the step needs, and their memory serves the sort and the output meanwhile.
+  virtual void release() = 0;
   virtual const PhysicsConstants& constants() const = 0;
   std::string kernel_name, viscosity_name, diffusion_name;
 };

@@ -397,6 +397,10 @@ double Simulation::step() {
   }
   if (!damping_.empty()) damping_.apply(state_.pos, state_.vel, state_.type, state_.owned, dt);
   state_.drop_halo();
+  // The loop's arrays (48 B a particle) go back until the next pass loads them: the allocator
+  // hands the same memory to the next sort's and the output's temporaries, so those do not
+  // add to the peak.
+  interactor_->release();
   figures_.compute_seconds += t.seconds();
   dt_previous_ = dt;
   return dt;
@@ -539,9 +543,17 @@ void Simulation::maybe_rebalance(RunLog* log) {
 
 void Simulation::write_part(PartWriter& parts) {
   if (gauges_ && rank_ == 0) gauges_->write(options_.rundir);
-  std::uint64_t offset = 0;
-  ParticleState slab = redistribute_by_id(state_, id_end_, comm_, &offset, false);
-  parts.write_rows(next_part_, time_, step_, take_arrays(std::move(slab)), offset);
+  if (ranks_ == 1) {
+    // The state itself, put in id order (the next step's sort by (cell, id) does not depend on
+    // the order it finds): no copy of the particles at output.
+    state_.put_in_id_order(id_end_);
+    const LentArrays lent(state_);
+    parts.write_rows(next_part_, time_, step_, lent.rows(), 0);
+  } else {
+    std::uint64_t offset = 0;
+    ParticleState slab = redistribute_by_id(state_, id_end_, comm_, &offset, false);
+    parts.write_rows(next_part_, time_, step_, take_arrays(std::move(slab)), offset);
+  }
   ++next_part_;
 }
 
@@ -554,10 +566,23 @@ void Simulation::write_checkpoint_now() {
   c.verlet_counter = verlet_counter_;
   c.dt_previous = dt_previous_;
   c.dt_clamped = dt_clamped_;
+  c.excluded = excluded_;
+  if (ranks_ == 1) {
+    // As write_part: the state in id order is lent to the writer, which leaves it as it was.
+    state_.put_in_id_order(id_end_);
+    c.state = std::move(state_);
+    try {
+      write_checkpoint(options_.rundir, header_, c, 0, IoComm::over(comm_));
+    } catch (...) {
+      state_ = std::move(c.state);
+      throw;
+    }
+    state_ = std::move(c.state);
+    return;
+  }
   std::uint64_t offset = 0;
   c.state = redistribute_by_id(state_, id_end_, comm_, &offset);
-  c.excluded = excluded_;
-  write_checkpoint(options_.rundir, header_, std::move(c), offset, IoComm::over(comm_));
+  write_checkpoint(options_.rundir, header_, c, offset, IoComm::over(comm_));
 }
 
 RunResult Simulation::run() {

@@ -1,7 +1,11 @@
 #include "solver/state/particle_state.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <numeric>
+#include <string>
+
+#include "core/error.hpp"
 
 namespace sph::solver {
 namespace {
@@ -60,6 +64,30 @@ void ParticleState::compact(std::span<const std::uint8_t> keep) {
   owned = kept_owned;
 }
 
+void ParticleState::put_in_id_order(std::uint64_t id_end) {
+  drop_halo();
+  if (std::is_sorted(id.begin(), id.end())) return;
+  std::vector<std::uint32_t> order;
+  {
+    // The row of each id (a scatter over the id range: linear, where a sort is n log n).
+    constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
+    std::vector<std::uint32_t> row_of_id(id_end, kNone);
+    for (std::uint64_t r = 0; r < owned; ++r) {
+      if (id[r] >= id_end)
+        throw Error("particle id " + std::to_string(id[r]) + " (row " + std::to_string(r) +
+                    ") is not below the run's id bound " + std::to_string(id_end));
+      if (row_of_id[id[r]] != kNone)
+        throw Error("particle id " + std::to_string(id[r]) + " is held twice (rows " +
+                    std::to_string(row_of_id[id[r]]) + " and " + std::to_string(r) + ")");
+      row_of_id[id[r]] = static_cast<std::uint32_t>(r);
+    }
+    order.reserve(owned);
+    for (const std::uint32_t r : row_of_id)
+      if (r != kNone) order.push_back(r);
+  }
+  permute(order);
+}
+
 void ParticleState::drop_halo() {
   pos.resize(3 * owned);
   vel.resize(3 * owned);
@@ -97,6 +125,27 @@ ParticleArrays take_arrays(ParticleState&& s) {
   a.id = std::move(s.id);
   a.mk = std::move(s.mk);
   return a;
+}
+
+LentArrays::LentArrays(ParticleState& s) : s_(s) {
+  if (s.size() != s.owned)
+    throw Error("LentArrays: the state holds " + std::to_string(s.size() - s.owned) +
+                " halo rows (drop_halo() first)");
+  rows_.pos = std::move(s.pos);
+  rows_.vel = std::move(s.vel);
+  rows_.rho = std::move(s.rho);
+  rows_.type = std::move(s.type);
+  rows_.id = std::move(s.id);
+  rows_.mk = std::move(s.mk);
+}
+
+LentArrays::~LentArrays() {
+  s_.pos = std::move(rows_.pos);
+  s_.vel = std::move(rows_.vel);
+  s_.rho = std::move(rows_.rho);
+  s_.type = std::move(rows_.type);
+  s_.id = std::move(rows_.id);
+  s_.mk = std::move(rows_.mk);
 }
 
 ParticleArrays arrays_in_id_order(const ParticleState& s) {

@@ -44,6 +44,10 @@ struct ParticleState {
   void permute(std::span<const std::uint32_t> order);
   /// Keeps the rows whose `keep` flag is set, in order.
   void compact(std::span<const std::uint8_t> keep);
+  /// Drops the halo and reorders the owned rows by id, every id being below `id_end` (the
+  /// writers of one rank then read the rows as they are, with no copy). Throws when an id is
+  /// not below id_end or appears twice.
+  void put_in_id_order(std::uint64_t id_end);
   /// Bytes held by the arrays (capacity).
   std::uint64_t bytes() const;
 };
@@ -53,6 +57,21 @@ ParticleState state_from_arrays(ParticleArrays&& a);
 /// The inverse: the particle fields of `s` moved out, every row as it is (drop_halo() first
 /// for the owned rows alone).
 ParticleArrays take_arrays(ParticleState&& s);
+/// The particle fields of a state without halo (drop_halo() first), moved into rows() for a
+/// writer and moved back when the loan ends: a writer reads the state without a copy.
+class LentArrays {
+ public:
+  explicit LentArrays(ParticleState& s);
+  ~LentArrays();
+  LentArrays(const LentArrays&) = delete;
+  LentArrays& operator=(const LentArrays&) = delete;
+  const ParticleArrays& rows() const { return rows_; }
+
+ private:
+  ParticleState& s_;
+  ParticleArrays rows_;
+};
+
 /// The owned particles in id order, as written to part files.
 ParticleArrays arrays_in_id_order(const ParticleState& s);
 

@@ -59,7 +59,7 @@ Derivatives run(ParticleState& s, const PhysicsConstants& c) {
   cells.build(grid, s.pos, s.id);
   s.permute(cells.order());
   HotParticles hot;
-  hot.fill(s, s.size(), {}, grid.origin, TestEos{c.b, c.rho0}, c.mass_fluid, c.mass_bound);
+  hot.fill(s, s.size(), {}, grid.origin, TestEos{c.b, c.rho0});
   Derivatives d;
   if constexpr (Visc::kSps) {
     if (!s.has_tau) {

@@ -568,7 +568,7 @@ class CheckpointHistory : public OutputTest, public ::testing::WithParamInterfac
 
 TEST_P(CheckpointHistory, RoundTripRestoresEveryBitAndOnlyTheHistoryWritten) {
   const History hist = GetParam();
-  const Checkpoint c =
+  Checkpoint c =
       sample_checkpoint(random_state(500, 60, 7, hist.pos_prev, hist.vel_prev, hist.rho_prev));
   write_checkpoint(rundir(), base_header(), c);
   EXPECT_EQ(listing(), std::vector<std::string>{"checkpoint.h5"});
@@ -592,6 +592,46 @@ TEST_P(CheckpointHistory, RoundTripRestoresEveryBitAndOnlyTheHistoryWritten) {
   EXPECT_EQ(header.mass_fluid, base_header().mass_fluid);
 }
 
+TEST_F(OutputTest, CheckpointOfAStateInIdOrderWritesItInPlaceAndLeavesItAsItWas) {
+  // The solver's path: rows already in id order are lent to the writer (no copy) and come
+  // back; the halo rows are dropped, never written.
+  ParticleState s = random_state(400, 30, 21, true, true, true);
+  s.put_in_id_order(s.id.empty() ? 0 : *std::max_element(s.id.begin(), s.id.end()) + 1);
+  const ParticleState before = s;
+  Checkpoint c = sample_checkpoint(std::move(s));
+  write_checkpoint(rundir(), base_header(), c);
+  expect_same_state(c.state, before);
+  const Checkpoint got = read_checkpoint(rundir());
+  expect_same_state(got.state, before);
+}
+
+TEST(ParticleStateOrder, PutInIdOrderSortsEveryArrayByIdAndDropsTheHalo) {
+  ParticleState s = random_state(300, 25, 22, true, true, true);
+  const ParticleState want = owned_in_id_order(s);
+  s.put_in_id_order(s.id.empty() ? 0 : *std::max_element(s.id.begin(), s.id.end()) + 1);
+  EXPECT_EQ(s.size(), s.owned);
+  expect_same_state(s, want);
+}
+
+TEST(ParticleStateOrder, PutInIdOrderRefusesAnIdBeyondTheBoundAndATwiceHeldId) {
+  ParticleState s = random_state(50, 0, 23);
+  const std::uint64_t top = *std::max_element(s.id.begin(), s.id.end());
+  try {
+    s.put_in_id_order(top);
+    FAIL() << "an id equal to the bound was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not below the run's id bound"), std::string::npos) << e.what();
+  }
+  ParticleState twice = random_state(50, 0, 24);
+  twice.id[7] = twice.id[3];
+  try {
+    twice.put_in_id_order(top + 1000);
+    FAIL() << "an id held twice was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("held twice"), std::string::npos) << e.what();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Integrators, CheckpointHistory,
                          ::testing::Values(History{false, false, false},  // no history
                                            History{false, true, false},   // Verlet
@@ -599,7 +639,7 @@ INSTANTIATE_TEST_SUITE_P(Integrators, CheckpointHistory,
                                            History{true, false, true}));
 
 TEST_F(OutputTest, CheckpointHoldsThePartFileDatasetsAndTheDocumentedAttributes) {
-  const Checkpoint c = sample_checkpoint(random_state(120, 0, 8));
+  Checkpoint c = sample_checkpoint(random_state(120, 0, 8));
   write_checkpoint(rundir(), base_header(), c);
   PartWriter writer(rundir(), base_header());
   writer.write(0, c.time, c.step, c.state);
