@@ -6,6 +6,8 @@
 #include <string>
 #include <unistd.h>
 
+#include "support/scratch_dirs.hpp"
+
 namespace sph::test {
 
 struct CaseText {
@@ -33,14 +35,8 @@ struct CaseText {
 };
 
 /// A fresh empty directory under the test temp dir, private to this process (ctest runs
-/// tests in parallel, one process each).
-inline std::string fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("breakwater_test_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir.string();
-}
+/// tests in parallel, one process each), removed at exit when every test passed.
+inline std::string fresh_dir(const std::string& name) { return ScratchDirs::instance().fresh(name).string(); }
 
 inline std::string write_text(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;

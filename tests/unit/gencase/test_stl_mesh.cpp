@@ -19,18 +19,19 @@
 
 #include "core/error.hpp"
 #include "gencase/stl_mesh.hpp"
+#include "support/scratch_dirs.hpp"
 
 namespace sph::gencase {
 namespace {
 
 namespace fs = std::filesystem;
 using Tri = std::array<std::uint32_t, 3>;
+using sph::test::ScratchDirs;
 
 fs::path temp_dir() {
-  // One folder per process: ctest runs the tests of this file in parallel processes.
-  const fs::path dir = fs::path(::testing::TempDir()) /
-                       ("breakwater_test_stl_mesh_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  // One folder per process (ctest runs the tests of this file in parallel processes),
+  // removed at exit when they pass.
+  static const fs::path dir = ScratchDirs::instance().fresh("stl_mesh");
   return dir;
 }
 
