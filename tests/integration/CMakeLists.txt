@@ -70,15 +70,16 @@ add_test(NAME solver_gauges_vs_measuretool
 set_tests_properties(solver_gauges_vs_measuretool PROPERTIES LABELS "integration" TIMEOUT 300)
 # The wave flume end to end at its coarse resolution (4 particles per wave height): the paddle's
 # period must arrive at the gauge 1 m away (within 2 %: the period is set by the paddle; 100
-# gauge samples per period), the height within 25 % (SPH's numerical dissipation at this
-# resolution takes 18 % off by x = 1 m, docs/WAVES.md; a wrong stroke is off by far more).
+# gauge samples per period), the height within 10 % (the case's laminar viscosity and coefh 1.5
+# leave 4.5 % lost by x = 1 m at this resolution over these two waves, docs/WAVES.md; the flap's
+# transfer function in place of the piston's would make waves 43 % lower at this kd).
 add_test(NAME waveflume2d_coarse
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/validation/waveflume.py
                  --gencase $<TARGET_FILE:gencase> --solver $<TARGET_FILE:solver>
                  --work ${CMAKE_CURRENT_BINARY_DIR}/waveflume2d_coarse/work
                  --out ${CMAKE_CURRENT_BINARY_DIR}/waveflume2d_coarse/out
                  --tmax 4.5 --threads 2 --gauges level_x1 --t0 2.4 --t1 4.5
-                 --h-tol 0.25 --t-tol 0.02 --kr-gauges none)
+                 --h-tol 0.10 --t-tol 0.02 --kr-gauges none)
 set_tests_properties(waveflume2d_coarse PROPERTIES LABELS "integration" TIMEOUT 900
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 # A time step that collapses to DtMin is announced in run.log when it happens.

@@ -1,0 +1,113 @@
+#!/usr/bin/python3
+"""Wave height along the regular-wave flume for a set of numerical options.
+
+Takes cases/waveflume2d/waveflume2d_Def.xml, replaces its gauges by a row of water-level gauges
+every --spacing metres from the paddle (to --xmax), and runs it once per variant with that
+variant's parameters overriding the case's (viscosity treatment and value, density diffusion,
+coefh). Each gauge's wave height is the mean zero-up-crossing height over [--t0, --t1]; the CSV
+has one row per variant with its relative error against the paddle's H at every gauge:
+where the height goes (at the paddle or along the way) and what each option costs.
+
+    bench/wave_decay.py --work W --out docs/data/wave_decay_dp0.02.csv --threads 1 \\
+        --variants base alpha001 noddt laminar laminar_ddt005 laminar_molteni laminar_h12 laminar_h15
+"""
+import argparse
+import math
+import pathlib
+import re
+import subprocess
+import sys
+
+SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
+from waveflume import read_level, zero_upcrossing  # noqa: E402
+
+# name: (ViscoTreatment, Visco, DensityDT, DensityDTvalue, coefh)
+VARIANTS = {
+    "base": (1, 0.01, 2, 0.1, 1.0),  # the flume as it was: artificial viscosity 0.01
+    "alpha001": (1, 0.001, 2, 0.1, 1.0),
+    "noddt": (1, 0.01, 0, 0.0, 1.0),
+    "laminar": (2, 1e-6, 2, 0.1, 1.0),
+    "laminar_ddt005": (2, 1e-6, 2, 0.05, 1.0),
+    "laminar_molteni": (2, 1e-6, 1, 0.1, 1.0),
+    "laminar_h12": (2, 1e-6, 2, 0.1, 1.2),
+    "laminar_h15": (2, 1e-6, 2, 0.1, 1.5),  # the case's settings
+}
+
+
+def set_parameter(text, key, value):
+    new, n = re.subn(r'(<parameter key="%s" value=")[^"]*(")' % key, r"\g<1>%s\g<2>" % value, text)
+    if n != 1:
+        raise SystemExit(f"the case has {n} <parameter key=\"{key}\"> elements, expected 1")
+    return new
+
+
+def variant_case(text, options, dp, tmax, xs):
+    visco_t, visco, ddt, ddt_value, coefh = options
+    text = set_parameter(text, "ViscoTreatment", visco_t)
+    text = set_parameter(text, "Visco", "%g" % visco)
+    text = set_parameter(text, "DensityDT", ddt)
+    text = set_parameter(text, "DensityDTvalue", "%g" % ddt_value)
+    text = set_parameter(text, "TimeMax", "%g" % tmax)
+    text, n = re.subn(r'<coefh value="[^"]*"', '<coefh value="%g"' % coefh, text)
+    if n != 1:
+        raise SystemExit("the case has no single <coefh>")
+    if dp is not None:
+        text = re.sub(r'<definition dp="[^"]*"', '<definition dp="%g"' % dp, text)
+    gauges = "".join(
+        f'<swl name="g{k + 1:02d}"><point0 x="{x:g}" y="0" z="0.05" /><point2 x="{x:g}" y="0" z="0.55" />'
+        f'<pointdp coefdp="0.25" /></swl>\n'
+        for k, x in enumerate(xs)
+    )
+    text, n = re.subn(r"(<gauges>.*?</default>).*?(</gauges>)", lambda m: m.group(1) + "\n" + gauges + m.group(2),
+                      text, flags=re.S)
+    if n != 1:
+        raise SystemExit("the case has no <gauges> with a <default>")
+    return text
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--gencase", default=str(SOURCE_DIR / "build/release/gencase/gencase"))
+    p.add_argument("--solver", default=str(SOURCE_DIR / "build/release/solver/solver"))
+    p.add_argument("--case", default=str(SOURCE_DIR / "cases/waveflume2d/waveflume2d_Def.xml"))
+    p.add_argument("--work", required=True)
+    p.add_argument("--out", required=True, help="CSV to write")
+    p.add_argument("--variants", nargs="+", default=list(VARIANTS), choices=list(VARIANTS))
+    p.add_argument("--dp", type=float, default=None, help="default: the case's (0.02)")
+    p.add_argument("--spacing", type=float, default=0.25)
+    p.add_argument("--xmax", type=float, default=3.0)
+    p.add_argument("--tmax", type=float, default=7.0)
+    p.add_argument("--t0", type=float, default=4.5)
+    p.add_argument("--t1", type=float, default=7.0)
+    p.add_argument("--height", type=float, default=0.08, help="the paddle's H, m")
+    p.add_argument("--threads", type=int, default=1)
+    p.add_argument("--reuse", action="store_true", help="analyse runs left in WORK")
+    a = p.parse_args()
+    xs = [a.spacing * k for k in range(1, int(math.floor(a.xmax / a.spacing + 1e-9)) + 1)]
+    work = pathlib.Path(a.work)
+    work.mkdir(parents=True, exist_ok=True)
+    source = pathlib.Path(a.case).read_text()
+    lines = ["variant,ViscoTreatment,Visco,DensityDT,DensityDTvalue,coefh," +
+             ",".join("H_err_x%.2f" % x for x in xs)]
+    for name in a.variants:
+        run = work / name
+        if not a.reuse:
+            case = work / f"{name}_Def.xml"
+            case.write_text(variant_case(source, VARIANTS[name], a.dp, a.tmax, xs))
+            subprocess.run([a.gencase, "-q", str(case), str(run)], check=True)
+            subprocess.run([a.solver, "-q", "--threads", str(a.threads), str(run)], check=True)
+        errors = []
+        for k in range(len(xs)):
+            t, z = read_level(run / "gauges" / f"g{k + 1:02d}.csv")
+            keep = (t >= a.t0) & (t <= a.t1)
+            _, heights = zero_upcrossing(t[keep], z[keep] - z[keep].mean())
+            errors.append(heights.mean() / a.height - 1 if len(heights) else float("nan"))
+        lines.append(name + "," + ",".join("%g" % v for v in VARIANTS[name]) + "," +
+                     ",".join("%.4f" % e for e in errors))
+        print(f"{name:16s}", " ".join("%+6.1f" % (100 * e) for e in errors), flush=True)
+    pathlib.Path(a.out).write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
