@@ -22,7 +22,9 @@ SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
 from waveflume import read_level, zero_upcrossing  # noqa: E402
 
-# name: (ViscoTreatment, Visco, DensityDT, DensityDTvalue, coefh)
+# name: (ViscoTreatment, Visco, DensityDT, DensityDTvalue, coefh[, wall layers]); the case has
+# three layers of bed, far wall and piston (2.5 dp), short of the kernel's support 2h = 4.24 dp
+# at coefh 1.5 in 2D: the "_5layers" variant draws five (4.5 dp).
 VARIANTS = {
     "base": (1, 0.01, 2, 0.1, 1.0),  # the flume as it was: artificial viscosity 0.01
     "alpha001": (1, 0.001, 2, 0.1, 1.0),
@@ -31,7 +33,8 @@ VARIANTS = {
     "laminar_ddt005": (2, 1e-6, 2, 0.05, 1.0),
     "laminar_molteni": (2, 1e-6, 1, 0.1, 1.0),
     "laminar_h12": (2, 1e-6, 2, 0.1, 1.2),
-    "laminar_h15": (2, 1e-6, 2, 0.1, 1.5),  # the case's settings
+    "laminar_h15": (2, 1e-6, 2, 0.1, 1.5),
+    "laminar_h15_5layers": (2, 1e-6, 2, 0.1, 1.5, 5),
 }
 
 
@@ -42,8 +45,23 @@ def set_parameter(text, key, value):
     return new
 
 
+def with_wall_layers(text, layers, dp):
+    """Bed and far wall `layers` particles thick, and the piston too (its solid box ends at x = 0)."""
+    if dp is None:
+        dp = float(re.search(r'<definition dp="([^"]*)"', text).group(1))
+    text, n = re.subn(r'<layers vdp="[^"]*" />', '<layers vdp="%s" />' % ",".join(str(k) for k in range(layers)), text)
+    if n != 1:
+        raise SystemExit("the case has no single <layers> element")
+    thickness = (layers - 1) * dp
+    text, n = re.subn(r'(<setmkbound mk="10"[^>]*/>\s*<drawbox>\s*<boxfill>solid</boxfill>\s*<point x=")[^"]*(" y="-1" z="[^"]*" />\s*<size x=")[^"]*(")',
+                      lambda m: m.group(1) + "%g" % -thickness + m.group(2) + "%g" % thickness + m.group(3), text)
+    if n != 1:
+        raise SystemExit("the case has no single piston box (mkbound 10) to thicken")
+    return text
+
+
 def variant_case(text, options, dp, tmax, xs):
-    visco_t, visco, ddt, ddt_value, coefh = options
+    visco_t, visco, ddt, ddt_value, coefh = options[:5]
     text = set_parameter(text, "ViscoTreatment", visco_t)
     text = set_parameter(text, "Visco", "%g" % visco)
     text = set_parameter(text, "DensityDT", ddt)
@@ -54,6 +72,8 @@ def variant_case(text, options, dp, tmax, xs):
         raise SystemExit("the case has no single <coefh>")
     if dp is not None:
         text = re.sub(r'<definition dp="[^"]*"', '<definition dp="%g"' % dp, text)
+    if len(options) > 5:
+        text = with_wall_layers(text, options[5], dp)
     gauges = "".join(
         f'<swl name="g{k + 1:02d}"><point0 x="{x:g}" y="0" z="0.05" /><point2 x="{x:g}" y="0" z="0.55" />'
         f'<pointdp coefdp="0.25" /></swl>\n'
@@ -88,7 +108,7 @@ def main():
     work = pathlib.Path(a.work)
     work.mkdir(parents=True, exist_ok=True)
     source = pathlib.Path(a.case).read_text()
-    lines = ["variant,ViscoTreatment,Visco,DensityDT,DensityDTvalue,coefh," +
+    lines = ["variant,ViscoTreatment,Visco,DensityDT,DensityDTvalue,coefh,wall_layers," +
              ",".join("H_err_x%.2f" % x for x in xs)]
     for name in a.variants:
         run = work / name
@@ -103,7 +123,7 @@ def main():
             keep = (t >= a.t0) & (t <= a.t1)
             _, heights = zero_upcrossing(t[keep], z[keep] - z[keep].mean())
             errors.append(heights.mean() / a.height - 1 if len(heights) else float("nan"))
-        lines.append(name + "," + ",".join("%g" % v for v in VARIANTS[name]) + "," +
+        lines.append(name + "," + ",".join("%g" % v for v in (VARIANTS[name] + (3,))[:6]) + "," +
                      ",".join("%.4f" % e for e in errors))
         print(f"{name:16s}", " ".join("%+6.1f" % (100 * e) for e in errors), flush=True)
     pathlib.Path(a.out).write_text("\n".join(lines) + "\n")

@@ -105,7 +105,7 @@
         <parameters>
             <parameter key="StepAlgorithm" value="2" />
             <parameter key="Kernel" value="2" />
-            <parameter key="ViscoTreatment" value="2" comment="laminar: water's own viscosity; artificial viscosity 0.01 takes several % of the height per metre" />
+            <parameter key="ViscoTreatment" value="2" comment="laminar + SPS: water's own viscosity plus the sub-particle-scale eddy viscosity; artificial viscosity 0.01 takes several % of the height per metre" />
             <parameter key="Visco" value="1e-6" comment="kinematic viscosity, m^2/s" />
             <parameter key="DensityDT" value="2" />
             <parameter key="DensityDTvalue" value="0.1" />
