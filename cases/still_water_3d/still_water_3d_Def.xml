@@ -47,7 +47,7 @@
             <parameter key="VerletSteps" value="40" />
             <parameter key="Kernel" value="2" comment="1 cubic spline, 2 Wendland" />
             <parameter key="ViscoTreatment" value="1" comment="1 artificial" />
-            <parameter key="Visco" value="0.01" />
+            <parameter key="Visco" value="0.1" comment="DualSPHysics's 3D default; with 0.01 (and 0.03) a circulation from the vertical edges grows from t = 0.8 s (docs/VALIDATION.md)" />
             <parameter key="ViscoBoundFactor" value="1" />
             <parameter key="DensityDT" value="2" comment="Fourtakas" />
             <parameter key="DensityDTvalue" value="0.1" />

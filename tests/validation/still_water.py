@@ -18,7 +18,11 @@ the same XML by binaries no newer than it, then checks on the fluid particles:
   of the fluid layer next to the side walls (printed, not checked).
 - pressure: P = B ((rho / rho0)^gamma - 1), averaged over the fluid particles within 1.5 dp of
   probes on the tank's vertical centre line at depths 25, 50 and 75 % of H, in the last part,
-  within --pressure-tol of rho0 g d.
+  within --pressure-tol of the mean of rho0 g d_i over the same particles (d_i each one's own
+  depth). The particles of a probe sit on lattice layers, not around the probe's centre: at
+  25 % depth in the 3D case the 12 particles within 1.5 dp are four on each of three layers
+  whose mean is dp / 4 above the centre, and rho0 g d at the centre would count that offset,
+  6.7 % of the pressure there, as an error of the solver.
 
 Depth d is measured from the free surface z_s = z_top + dp / 2, z_top being the centre of the top
 fluid particle on the tank's centre line (in the last part, so that z_s follows the water level
@@ -215,7 +219,7 @@ def main():
           f"({(z_surface_now - z_surface) / dp:+.2f} dp from t = 0)")
     print(f"[{name}] pressure at t = {float(attrs['time']):.2f} s (mean over particles within "
           f"{PROBE_RADIUS} dp):")
-    print(f"[{name}]   depth/H  depth m   n   P_sph Pa   rho0 g d Pa  error   "
+    print(f"[{name}]   depth/H  depth m   sample m  n   P_sph Pa   rho0 g d Pa  error   "
           f"error vs z_top - z")
     for frac in PROBE_FRACTIONS:
         probe = centre.copy()
@@ -226,17 +230,18 @@ def main():
             continue
         p_sph = float(p_all[near].mean())
         depth = z_surface_now - probe[2]
-        p_ref = rho0 * g * depth
-        p_ref_top = rho0 * g * (z_top_now - probe[2])
+        z_mean = float(pos[near, 2].mean())  # the depth the sample is at
+        p_ref = rho0 * g * (z_surface_now - z_mean)
+        p_ref_top = rho0 * g * (z_top_now - z_mean)
         err = (p_sph - p_ref) / p_ref
-        rows.append((frac, depth, int(near.sum()), p_sph, p_ref, err))
-        print(f"[{name}]   {frac:5.2f}  {depth:8.4f}  {int(near.sum()):3d}  {p_sph:9.1f}  "
-              f"{p_ref:11.1f}  {err:+6.2%}   {(p_sph - p_ref_top) / p_ref_top:+6.2%}")
+        rows.append((frac, z_surface_now - z_mean, int(near.sum()), p_sph, p_ref, err, depth))
+        print(f"[{name}]   {frac:5.2f}  {depth:8.4f}  {z_surface_now - z_mean:8.4f}  {int(near.sum()):3d}  "
+              f"{p_sph:9.1f}  {p_ref:11.1f}  {err:+6.2%}   {(p_sph - p_ref_top) / p_ref_top:+6.2%}")
         if abs(err) > args.pressure_tol:
-            failures.append(f"pressure at depth {depth:.3f} m: {p_sph:.1f} Pa, "
-                            f"{err:+.2%} from rho0 g d = {p_ref:.1f} Pa")
+            failures.append(f"pressure at depth {z_surface_now - z_mean:.4f} m (the probe at "
+                            f"{depth:.3f} m): {p_sph:.1f} Pa, {err:+.2%} from rho0 g d = {p_ref:.1f} Pa")
     np.savetxt(out / f"{name}_probes.csv", np.array(rows), delimiter=",", fmt="%.6g",
-               comments="", header="depth_over_H,depth_m,particles,P_sph_Pa,P_hydrostatic_Pa,rel_err")
+               comments="", header="depth_over_H,depth_m,particles,P_sph_Pa,P_hydrostatic_Pa,rel_err,probe_depth_m")
 
     plot(out / f"{name}_pressure.png", name, z_surface_now - pos[:, 2], p_all, rows, rho0 * g,
          depth_now, times, vmax, limit, startup_limit)
