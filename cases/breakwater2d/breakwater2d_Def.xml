@@ -16,7 +16,7 @@
             <speedsystem value="0" auto="true" />
             <coefsound value="20" />
             <speedsound value="0" auto="true" />
-            <coefh value="1.0" />
+            <coefh value="1.5" comment="h = 1.5 sqrt(2) dp: with fewer neighbours SPH's own spurious vorticity damps the waves (docs/WAVES.md)" />
             <cflnumber value="0.2" />
         </constantsdef>
         <mkconfig boundcount="240" fluidcount="9" />
@@ -109,8 +109,8 @@
         <parameters>
             <parameter key="StepAlgorithm" value="2" />
             <parameter key="Kernel" value="2" />
-            <parameter key="ViscoTreatment" value="1" />
-            <parameter key="Visco" value="0.01" />
+            <parameter key="ViscoTreatment" value="2" comment="laminar + SPS: water's own viscosity plus the sub-particle-scale eddy viscosity; artificial viscosity 0.01 takes several % of the height per metre" />
+            <parameter key="Visco" value="1e-6" comment="kinematic viscosity, m^2/s" />
             <parameter key="DensityDT" value="2" />
             <parameter key="DensityDTvalue" value="0.1" />
             <parameter key="TimeMax" value="10" />
