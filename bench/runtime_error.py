@@ -32,7 +32,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "tests/validation"))
-from runs import write_case  # noqa: E402
+from runs import set_parameter, write_case  # noqa: E402
 
 HERE = pathlib.Path(__file__).resolve().parent
 SOURCE = HERE.parent
@@ -51,15 +51,13 @@ OPTION_SETS = {
 
 def with_options(text, overrides):
     for key, value in overrides.items():
-        text, n = re.subn(r'(<parameter key="%s" value=")[^"]*(")' % key, r"\g<1>%s\g<2>" % value, text)
-        if n != 1:
-            raise SystemExit("cannot set %s in the case" % key)
+        text = set_parameter(text, key, value)
     return text
 
 
-def run_json_row(case_name, run_json, error):
+def run_json_row(case_name, dp, run_json, error):
     j = json.loads(run_json.read_text())
-    return [case_name, "", None, j["particles"], j["steps"], round(j["wall_seconds"], 2),
+    return [case_name, "", dp, j["particles"], j["steps"], round(j["wall_seconds"], 2),
             round(j["ns_per_particle_step"], 1), error]
 
 
@@ -73,9 +71,7 @@ def run_dambreak(a, work, case, dp):
     if r.returncode != 0 or not m or not run_json.exists():
         print(r.stdout[-2000:], r.stderr[-2000:])
         return ["dambreak2d", "", dp, "", "", "", "", "failed"]
-    row = run_json_row("dambreak2d", run_json, float(m.group(1)) / 100)
-    row[2] = dp
-    return row
+    return run_json_row("dambreak2d", dp, run_json, float(m.group(1)) / 100)
 
 
 def run_still_water(a, work, case, dp):
@@ -100,9 +96,8 @@ def run_still_water(a, work, case, dp):
     if len(errors) != 3:
         print(r.stdout[-2000:])
         return ["still_water_2d", "", dp, "", "", "", "", "failed", ""]
-    row = run_json_row("still_water_2d", run_json, round(math.sqrt(sum(e * e for e in errors) / 3), 5))
-    row[2] = dp
-    return row + [float(m.group(1)) / 100]
+    return run_json_row("still_water_2d", dp, run_json, round(math.sqrt(sum(e * e for e in errors) / 3), 5)) + \
+        [float(m.group(1)) / 100]
 
 
 def main():

@@ -20,6 +20,7 @@ import sys
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
+from runs import set_dp, set_parameter  # noqa: E402
 from waveflume import read_level, zero_upcrossing  # noqa: E402
 
 # name: (ViscoTreatment, Visco, DensityDT, DensityDTvalue, coefh[, wall layers]); the case has
@@ -36,13 +37,6 @@ VARIANTS = {
     "laminar_h15": (2, 1e-6, 2, 0.1, 1.5),
     "laminar_h15_5layers": (2, 1e-6, 2, 0.1, 1.5, 5),
 }
-
-
-def set_parameter(text, key, value):
-    new, n = re.subn(r'(<parameter key="%s" value=")[^"]*(")' % key, r"\g<1>%s\g<2>" % value, text)
-    if n != 1:
-        raise SystemExit(f"the case has {n} <parameter key=\"{key}\"> elements, expected 1")
-    return new
 
 
 def with_wall_layers(text, layers, dp):
@@ -71,7 +65,7 @@ def variant_case(text, options, dp, tmax, xs):
     if n != 1:
         raise SystemExit("the case has no single <coefh>")
     if dp is not None:
-        text = re.sub(r'<definition dp="[^"]*"', '<definition dp="%g"' % dp, text)
+        text = set_dp(text, dp)
     if len(options) > 5:
         text = with_wall_layers(text, options[5], dp)
     gauges = "".join(

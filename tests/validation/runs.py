@@ -1,12 +1,29 @@
 """What the validation scripts share to make and reuse their runs: the case copy at a given dp
 and the test of whether a finished run can be reused."""
 import json
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
 
 class RunError(Exception):
     pass
+
+
+def set_parameter(text: str, key: str, value) -> str:
+    """The case XML text with <parameter key="KEY"> set to value; exactly one such element."""
+    new, n = re.subn(r'(<parameter key="%s" value=")[^"]*(")' % key, r"\g<1>%s\g<2>" % value, text)
+    if n != 1:
+        raise RunError(f"the case has {n} <parameter key=\"{key}\"> elements, expected 1")
+    return new
+
+
+def set_dp(text: str, dp: float) -> str:
+    """The case XML text with <definition dp> set to dp."""
+    new, n = re.subn(r'<definition dp="[^"]*"', '<definition dp="%g"' % dp, text)
+    if n != 1:
+        raise RunError("the case has no single <definition dp=...>")
+    return new
 
 
 def write_case(case: Path, dp: float, dest: Path) -> bytes:

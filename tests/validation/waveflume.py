@@ -25,6 +25,7 @@ import subprocess
 import sys
 
 import numpy as np
+from runs import set_dp
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
 
@@ -96,7 +97,7 @@ def main():
     period = float(re.search(r'<waveperiod value="([^"]+)"', text).group(1))
     depth = float(re.search(r'<depth value="([^"]+)"', text).group(1))
     if a.dp:
-        text = re.sub(r'<definition dp="[^"]+"', '<definition dp="%g"' % a.dp, text)
+        text = set_dp(text, a.dp)
     run = work / "run"
     if not a.reuse:
         (work / "waveflume2d_Def.xml").write_text(text)
