@@ -95,6 +95,38 @@ TYPED_TEST(KernelTest, VanishesAtAndBeyondTheSupport) {
   EXPECT_GT(k.w_at_zero(), Real(0));
 }
 
+/// The second moment sum_b V (z_b - z_a)^2 F(r_ab) of the kernel over a square (cubic) lattice
+/// of spacing dp = 1 around a particle a, V = dp^dim: -1 for an exact gradient of a linear
+/// field. At rest the SPH pressure force balances gravity only if grad P times minus this moment
+/// equals rho g, so the hydrostatic gradient comes out 1 / |moment| - 1 steeper than rho g
+/// (docs/VALIDATION.md, run time against error for the still-water tank).
+template <class Kernel>
+double lattice_second_moment(double coefh) {
+  const double h = coefh * std::sqrt(static_cast<double>(Kernel::dim));
+  const Kernel k(h);
+  const int n = static_cast<int>(2.0 * h) + 1;
+  double sum = 0;
+  for (int i = -n; i <= n; ++i)
+    for (int j = -n; j <= n; ++j)
+      for (int l = (Kernel::dim == 3 ? -n : 0); l <= (Kernel::dim == 3 ? n : 0); ++l) {
+        const double r = std::sqrt(double(i * i + j * j + l * l));
+        if (r == 0) continue;
+        sum += double(j) * double(j) * k.grad_factor(r);  // j: the vertical axis
+      }
+  return sum;
+}
+
+TEST(Kernels, LatticeSecondMomentOfTheWendlandKernel) {
+  using Wendland2 = WendlandKernel<2, double>;
+  using Wendland3 = WendlandKernel<3, double>;
+  // h = coefh sqrt(dim) dp, as the cases: the lattice sum misses -1 by 0.78 % in 2D and 0.25 %
+  // in 3D at coefh 1, and by 0.08 % in 2D at coefh 1.5 (the still-water pressure 1.0 % above
+  // rho0 g d in 2D at every dp, 0.6-0.7 % in 3D, with 0.1-0.2 % from compression).
+  EXPECT_NEAR(lattice_second_moment<Wendland2>(1.0), -0.99224, 2e-5);
+  EXPECT_NEAR(lattice_second_moment<Wendland3>(1.0), -0.99746, 2e-5);
+  EXPECT_NEAR(lattice_second_moment<Wendland2>(1.5), -0.99916, 2e-5);
+}
+
 TEST(CubicSpline, ContinuousWithContinuousGradientAtQ1) {
   const double h = 0.4;
   for (double delta : {1e-6, 1e-9}) {
