@@ -7,6 +7,7 @@ add_library(gencase_core
   particles.cpp
   shape_vtk.cpp
   generate.cpp
+  normals.cpp
   # geometry: STL meshes
   stl_mesh.cpp
   stl_mesh_query.cpp

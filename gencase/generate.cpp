@@ -74,7 +74,22 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
                        "widen <simulationdomain> (posmin/posmax) or use \"default\"");
     }
   }
-  r.particle_bytes = particles.arrays.size() * (8 + 1 + 2 + 24 + 12 + 4);
+  if (c.parameters.boundary == 2) {
+    r.mdbc = true;
+    r.normals = compute_boundary_normals(particles, grid, c, r.domain, 2.0 * r.constants.h);
+    if (r.normals.thin_wall > 0)
+      r.warnings.push_back(
+          "mDBC: " + std::to_string(r.normals.thin_wall) + " particles of fluid-facing wall layers have fewer than " +
+          std::to_string(r.normals.layers_needed) +
+          " boundary layers behind them (the kernel support, 2h): mDBC gives a wall the fluid's pressure and no "
+          "more, so water can be pushed through a thinner wall; draw the walls thicker (<layers vdp=\"0,1,2\"/> "
+          "inside each drawbox) or use Boundary 1");
+    if (r.normals.moving > 0)
+      r.warnings.push_back(std::to_string(r.normals.moving) +
+                           " moving boundary particles keep the dynamic boundary condition (mDBC "
+                           "applies to fixed boundaries)");
+  }
+  r.particle_bytes = particles.arrays.size() * (8 + 1 + 2 + 24 + 12 + 4 + (r.mdbc ? 12 : 0));
   grid.release();  // the node codes are not needed for writing
 
   make_directory(outdir);
@@ -129,6 +144,14 @@ std::string format_report(const GenerateReport& r) {
                 "Mass: fluid %.6g kg, bound %.6g kg; lattice nodes %llu\n", k.massfluid, k.massbound,
                 static_cast<unsigned long long>(r.lattice_nodes));
   o << line;
+  if (r.mdbc) {
+    std::snprintf(line, sizeof line,
+                  "mDBC normals: %llu boundary particles (%llu beyond reach of the fluid: zero); wet lattice nodes %llu\n",
+                  static_cast<unsigned long long>(r.normals.with_normal),
+                  static_cast<unsigned long long>(r.normals.without),
+                  static_cast<unsigned long long>(r.normals.wet_nodes));
+    o << line;
+  }
   std::snprintf(line, sizeof line, "Memory: particle arrays %.1f MB, peak resident %.1f MB; time %.2f s\n",
                 r.particle_bytes / 1e6, peak_rss_bytes() / 1e6, r.seconds);
   o << line;

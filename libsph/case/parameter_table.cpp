@@ -94,6 +94,15 @@ const std::map<std::string, Setter>& table() {
        {[](auto& d, auto e, P& p) { p.rigid_algorithm = choice(d, e, 0, 3); }}},
       {"FtPause",
        {[](auto& d, auto e, P& p) { p.ft_pause = positive(d, e, true); }}},
+      {"Boundary", {[](auto& d, auto e, P& p) { p.boundary = choice(d, e, 1, 2); }}},
+      {"SlipMode",
+       {[](auto& d, auto e, P& p) {
+         p.slip_mode = choice(d, e, 1, 3);
+         if (p.slip_mode != 1)
+           not_yet(d, e, std::string("mDBC slip mode ") + (p.slip_mode == 2 ? "2 (no-slip)" : "3 (free slip)"));
+       }}},
+      {"MdbcThreshold",
+       {[](auto& d, auto e, P& p) { p.mdbc_threshold = positive(d, e, true); }}},
   };
   return t;
 }
@@ -148,7 +157,8 @@ std::vector<std::pair<std::string, std::string>> parameter_values(const Paramete
           {"DtFixedFile", p.dt_fixed_file},           {"DtAllParticles", i(p.dt_all_particles)},
           {"TimeMax", d(p.time_max)},                 {"TimeOut", d(p.time_out)},
           {"MinFluidStop", d(1.0 - p.parts_out_max)}, {"RhopOutMin", d(p.rhop_out_min)},
-          {"RhopOutMax", d(p.rhop_out_max)}};
+          {"RhopOutMax", d(p.rhop_out_max)},         {"Boundary", i(p.boundary)},
+          {"SlipMode", i(p.slip_mode)},               {"MdbcThreshold", d(p.mdbc_threshold)}};
 }
 
 }  // namespace sph

@@ -32,6 +32,9 @@ struct Parameters {
   double rhop_out_max = 1300;
   int rigid_algorithm = 1;
   double ft_pause = 0;
+  int boundary = 1;             ///< 1 DBC, 2 mDBC (English et al. 2022)
+  int slip_mode = 1;            ///< mDBC: 1 boundary velocity zero (the only mode read)
+  double mdbc_threshold = 0;    ///< mDBC: least kernel sum at the ghost node to correct
 
   /// The keys as read (or defaulted), with their values as text, for the resolved case.xml.
   std::map<std::string, std::string> given;

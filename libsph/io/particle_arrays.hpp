@@ -42,6 +42,11 @@ struct ParticleArrays {
   std::vector<double> pos;  ///< x0 y0 z0 x1 y1 z1 ...
   std::vector<float> vel;   ///< 3 per particle
   std::vector<float> rho;
+  /// Optional (empty when the file has none): mDBC's normal of each particle, 3 per particle,
+  /// the vector from a boundary particle to its ghost node (twice its distance to the boundary
+  /// surface, pointing into the fluid); zero for fluid particles and for boundary particles
+  /// that no fluid can reach. resize() and reserve() leave it alone.
+  std::vector<float> normal;
 
   std::size_t size() const { return id.size(); }
   void resize(std::size_t n);

@@ -61,6 +61,7 @@ std::string check_local_rows(const ParticleArrays& a, std::uint64_t offset, std:
   if (a.rho.size() != n) return bad_size("rho", a.rho.size(), 1);
   if (a.pos.size() != 3 * n) return bad_size("pos", a.pos.size(), 3);
   if (a.vel.size() != 3 * n) return bad_size("vel", a.vel.size(), 3);
+  if (!a.normal.empty() && a.normal.size() != 3 * n) return bad_size("normal", a.normal.size(), 3);
   if (offset > total || n > total - offset)
     return "rows [" + std::to_string(offset) + ", " + std::to_string(offset + n) +
            ") lie outside the " + std::to_string(total) + " rows of the header counts";
@@ -160,7 +161,8 @@ void write_header(hid_t file, const ParticleFileHeader& h) {
 }
 
 void write_contents(const std::string& temporary, const ParticleFileHeader& h,
-                    const ParticleArrays& a, std::uint64_t offset, bool ids64, const IoComm& comm) {
+                    const ParticleArrays& a, std::uint64_t offset, bool ids64, bool with_normal,
+                    const IoComm& comm) {
   H5Id file = h5::create_file(temporary, comm);
   write_header(file.get(), h);
   std::vector<std::uint32_t> id32;
@@ -181,6 +183,8 @@ void write_contents(const std::string& temporary, const ParticleFileHeader& h,
   const h5::Rows rows{h.total(), offset, a.size()};
   for (const Stored& c : columns)
     h5::write_rows(file.get(), c.column, c.file_type, rows, c.data, comm);
+  if (with_normal)
+    h5::write_rows(file.get(), {"normal", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows, a.normal.data(), comm);
   check(file.close(), "cannot finish the file (disk full?)");
 }
 
@@ -279,6 +283,8 @@ struct DatasetSpec {
 constexpr DatasetSpec kDatasets[] = {{"id", 1, H5T_INTEGER, 8}, {"type", 1, H5T_INTEGER, 1},
                                      {"mk", 1, H5T_INTEGER, 2}, {"pos", 3, H5T_FLOAT, 8},
                                      {"vel", 3, H5T_FLOAT, 4},  {"rho", 1, H5T_FLOAT, 4}};
+/// Optional: mDBC's normals (ParticleArrays::normal).
+constexpr DatasetSpec kNormal{"normal", 3, H5T_FLOAT, 4};
 
 /// "unsigned integer of 4 bytes", "float of 8 bytes", "string", ...
 std::string type_description(hid_t type) {
@@ -384,6 +390,8 @@ ParticleArrays read_rows(const std::string& path, hid_t file, std::uint64_t tota
     read_column(file, kDatasets[3], H5T_NATIVE_DOUBLE, slab, total, dxpl.get(), a.pos);
     read_column(file, kDatasets[4], H5T_NATIVE_FLOAT, slab, total, dxpl.get(), a.vel);
     read_column(file, kDatasets[5], H5T_NATIVE_FLOAT, slab, total, dxpl.get(), a.rho);
+    if (h5::exists(file, kNormal.name))
+      read_column(file, kNormal, H5T_NATIVE_FLOAT, slab, total, dxpl.get(), a.normal);
   } catch (const Failure& e) {
     throw IoError(path, e.what());
   }
@@ -404,9 +412,15 @@ void write_particle_file(const std::string& path, const ParticleFileHeader& head
   problem = check_global_rows(all, header);
   if (!problem.empty()) throw IoError(path, "not written: " + problem);
 
+  // The normals are written when any rank holds them; then every rank with rows must.
+  int normal_flags[2] = {local.normal.empty() ? 0 : 1, local.normal.empty() && local.size() > 0 ? 1 : 0};
+  if (comm.parallel) MPI_Allreduce(MPI_IN_PLACE, normal_flags, 2, MPI_INT, MPI_MAX, comm.comm);
+  const bool any_normal = normal_flags[0] != 0;
+  if (any_normal && normal_flags[1] != 0)
+    throw IoError(path, "not written: some ranks hold normals (mDBC) and others do not");
   const std::string temporary = h5::shared_temporary_path(path, comm);  // one name for all ranks
   try {
-    write_contents(temporary, header, local, offset, needs_64bit_ids(all), comm);
+    write_contents(temporary, header, local, offset, needs_64bit_ids(all), any_normal, comm);
   } catch (const Failure& e) {
     problem = e.what();
   }

@@ -39,20 +39,20 @@ std::vector<std::uint64_t> id_order(const ParticleState& s) {
 
 /// The integrator history arrays, in the order of the datasets.
 struct HistoryFlags {
-  bool pos_prev = false, vel_prev = false, rho_prev = false, tau = false;
+  bool pos_prev = false, vel_prev = false, rho_prev = false, tau = false, normal = false;
 };
 
 HistoryFlags allocated_history(const ParticleState& s) {
-  return {!s.pos_prev.empty(), !s.vel_prev.empty(), !s.rho_prev.empty(), s.has_tau};
+  return {!s.pos_prev.empty(), !s.vel_prev.empty(), !s.rho_prev.empty(), s.has_tau, s.has_normal};
 }
 
 /// The history arrays allocated on any rank; `problem` says when a rank with rows lacks one.
 HistoryFlags history_on_any_rank(const ParticleState& s, const IoComm& comm, std::string& problem) {
   const HistoryFlags mine = allocated_history(s);
   if (!comm.parallel) return mine;
-  int any[4] = {mine.pos_prev, mine.vel_prev, mine.rho_prev, mine.tau};
-  MPI_Allreduce(MPI_IN_PLACE, any, 4, MPI_INT, MPI_MAX, comm.comm);
-  const HistoryFlags all{any[0] != 0, any[1] != 0, any[2] != 0, any[3] != 0};
+  int any[5] = {mine.pos_prev, mine.vel_prev, mine.rho_prev, mine.tau, mine.normal};
+  MPI_Allreduce(MPI_IN_PLACE, any, 5, MPI_INT, MPI_MAX, comm.comm);
+  const HistoryFlags all{any[0] != 0, any[1] != 0, any[2] != 0, any[3] != 0, any[4] != 0};
   // A rank without rows cannot tell an allocated empty array from none: it needs no check.
   const auto lacks = [&](bool anywhere, bool here, const char* name) {
     if (problem.empty() && anywhere && !here && s.owned > 0)
@@ -62,6 +62,7 @@ HistoryFlags history_on_any_rank(const ParticleState& s, const IoComm& comm, std
   lacks(all.vel_prev, mine.vel_prev, "vel_prev");
   lacks(all.rho_prev, mine.rho_prev, "rho_prev");
   lacks(all.tau, mine.tau, "sps_tau");
+  lacks(all.normal, mine.normal, "normal");
   return all;
 }
 
@@ -101,7 +102,7 @@ std::string check_state(const ParticleState& s) {
         short_of("pos_prev", s.pos_prev.size(), 3, true),
         short_of("vel_prev", s.vel_prev.size(), 3, true),
         short_of("rho_prev", s.rho_prev.size(), 1, true),
-        short_of("sps_tau", s.tau.size(), 6, true)})
+        short_of("sps_tau", s.tau.size(), 6, true), short_of("normal", s.normal.size(), 3, true)})
     if (!problem.empty()) return problem;
   return {};
 }
@@ -147,6 +148,10 @@ void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64
   if (history.tau)
     h5::write_rows(file, {"sps_tau", H5T_NATIVE_FLOAT, 6}, H5T_IEEE_F32LE, rows,
                    in_id_order<float, 6>(s.tau, order, in_order, scratch_f), comm);
+  // mDBC's normals under the name initial.h5 gives them: the particle reader takes them back.
+  if (history.normal)
+    h5::write_rows(file, {"normal", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows,
+                   in_id_order<float, 3>(s.normal, order, in_order, scratch_f), comm);
   h5::Id group = h5::create_group(file, "excluded");
   write_excluded_table(group.get(), c.excluded, comm);
 }

@@ -21,10 +21,11 @@ struct Migrant {
   float rho;
   float rho_prev;
   float tau[6];
+  float normal[3];
   std::uint64_t id;
   std::uint16_t mk;
   std::uint8_t type;
-  std::uint8_t pad[5];
+  std::uint8_t pad[1];
 };
 
 /// A halo particle at the first pass of a step.
@@ -66,6 +67,7 @@ Migrant pack(const ParticleState& s, std::size_t r) {
   m.rho = s.rho[r];
   if (s.has_vel_rho_prev) m.rho_prev = s.rho_prev[r];
   if (s.has_tau) std::copy_n(s.tau.data() + 6 * r, 6, m.tau);
+  if (s.has_normal) std::copy_n(s.normal.data() + 3 * r, 3, m.normal);
   m.id = s.id[r];
   m.mk = s.mk[r];
   m.type = s.type[r];
@@ -82,6 +84,7 @@ void append(ParticleState& s, const Migrant& m) {
   s.rho.push_back(m.rho);
   if (s.has_vel_rho_prev) s.rho_prev.push_back(m.rho_prev);
   if (s.has_tau) s.tau.insert(s.tau.end(), m.tau, m.tau + 6);
+  if (s.has_normal) s.normal.insert(s.normal.end(), m.normal, m.normal + 3);
   s.id.push_back(m.id);
   s.mk.push_back(m.mk);
   s.type.push_back(m.type);
@@ -374,6 +377,8 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
       out.rho_prev = rows(s.rho_prev, 1);
       out.has_tau = s.has_tau;
       out.tau = rows(s.tau, 6);
+      out.has_normal = s.has_normal;
+      out.normal = rows(s.normal, 3);
     }
     *offset = 0;
     return out;
@@ -392,6 +397,7 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
   out.has_pos_prev = with_history && s.has_pos_prev;
   out.has_vel_rho_prev = with_history && s.has_vel_rho_prev;
   out.has_tau = with_history && s.has_tau;
+  out.has_normal = with_history && s.has_normal;
   for (auto* v : {&out.pos, &out.pos_prev}) v->reserve(3 * in.size());
   for (const Migrant& m : in) append(out, m);
   out.owned = out.size();

@@ -151,9 +151,6 @@ void Simulation::load() {
   // Cells of h, two on each side: 5^dim cells hold fewer candidates than 3^dim cells of 2h.
   grid_ = CellGrid::covering(lower, upper, constants_.h, constants_.dim);
   grid_.span = 2;
-  // Blocks of span^dim cells (2h): one block layer is a complete halo.
-  decomposition_ = std::make_unique<Decomposition>(comm_, grid_, grid_.span);
-  halo_ = std::make_unique<Halo>(comm_);
 
   // Each rank reads one slab of rows; the particles then move to the ranks owning their blocks.
   const int algorithm = case_.parameters.step_algorithm;
@@ -179,6 +176,39 @@ void Simulation::load() {
   } else {
     state_ = state_from_arrays(read_particle_rows(initial_path, even_slab(header_.total(), rank_, ranks_), io));
   }
+  // mDBC: the normals come with the particles (initial.h5 or the checkpoint).
+  mdbc_ = case_.parameters.boundary == 2;
+  double normal_max = 0;
+  if (mdbc_) {
+    int lacking = state_.owned > 0 && state_.normal.size() != 3 * state_.owned ? 1 : 0;
+    MPI_Allreduce(MPI_IN_PLACE, &lacking, 1, MPI_INT, MPI_MAX, comm_);
+    if (lacking)
+      throw IoError(options_.restart ? options_.rundir + "/checkpoint.h5" : initial_path,
+                    "the case asks for mDBC (parameter Boundary 2) but the file holds no normal dataset for its "
+                    "particles: run gencase again on the case (it writes the normals), and restart only from a "
+                    "checkpoint of an mDBC run");
+    state_.has_normal = true;
+    state_.normal.resize(3 * state_.owned);
+    for (std::size_t r = 0; r < state_.owned; ++r) {
+      const float* n = state_.normal.data() + 3 * r;
+      normal_max = std::max(normal_max, std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]));
+    }
+    MPI_Allreduce(MPI_IN_PLACE, &normal_max, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    mdbc_settings_.dim = constants_.dim;
+    mdbc_settings_.cubic = case_.parameters.kernel == 1;
+    mdbc_settings_.h = constants_.h;
+    mdbc_settings_.rho0 = constants_.rho0;
+    mdbc_settings_.mass_fluid = constants_.massfluid;
+    mdbc_settings_.threshold = case_.parameters.mdbc_threshold;
+  } else {
+    state_.has_normal = false;
+    state_.normal.clear();
+  }
+  // Blocks of whole cells at least 2h wide, so that one block layer is a complete halo; with
+  // mDBC wide enough to hold the support of the furthest ghost node too (2h + |normal|).
+  const int block_cells = std::max(grid_.span, static_cast<int>(std::ceil((2.0 * constants_.h + normal_max) / grid_.cell_size - 1e-9)));
+  decomposition_ = std::make_unique<Decomposition>(comm_, grid_, block_cells);
+  halo_ = std::make_unique<Halo>(comm_);
   std::uint64_t id_end = 0;
   for (std::uint64_t id : state_.id) id_end = std::max(id_end, id + 1);
   for (const ExcludedParticle& e : excluded_) id_end = std::max(id_end, e.id + 1);
@@ -281,9 +311,70 @@ void Simulation::sort_particles() {
   state_.permute(cells_.order(), scratch_);
 }
 
+void Simulation::build_merged() {
+  // Border particles over the owned particles they may see and the halo together, sorted by
+  // (cell, id): their neighbour ranges hold what they hold on one rank.
+  const std::vector<std::uint8_t>& near = halo_->near_border();
+  merged_rows_.clear();
+  for (std::size_t r = 0; r < state_.owned; ++r)
+    if (near[r]) merged_rows_.push_back(static_cast<std::uint32_t>(r));
+  for (std::size_t r = state_.owned; r < state_.size(); ++r) merged_rows_.push_back(static_cast<std::uint32_t>(r));
+  merged_pos_.resize(3 * merged_rows_.size());
+  merged_id_.resize(merged_rows_.size());
+  for (std::size_t k = 0; k < merged_rows_.size(); ++k) {
+    const std::size_t r = merged_rows_[k];
+    for (int c = 0; c < 3; ++c) merged_pos_[3 * k + c] = state_.pos[3 * r + c];
+    merged_id_[k] = state_.id[r];
+  }
+  merged_.build(local_grid(merged_pos_), merged_pos_, merged_id_, scratch_);
+  const auto order = merged_.order();
+  row_of_sorted_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) row_of_sorted_[k] = merged_rows_[order[k]];
+  border_targets_.clear();
+  const std::vector<std::uint8_t>& border = halo_->border();
+  for (std::size_t k = 0; k < row_of_sorted_.size(); ++k) {
+    const std::uint32_t r = row_of_sorted_[k];
+    if (r < state_.owned && border[r]) border_targets_.push_back(static_cast<std::uint32_t>(k));
+  }
+}
+
+void Simulation::correct_boundaries() {
+  // Interior rows see owned particles only: the owned list, whose sorted positions are the
+  // state's rows. Border rows see the halo too: the merged list.
+  if (ranks_ == 1) {
+    mdbc_count_ = mdbc_correct(state_, cells_, {}, {}, mdbc_settings_);
+    return;
+  }
+  mdbc_count_ = mdbc_correct(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_);
+  const MdbcCount b = mdbc_correct(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_);
+  mdbc_count_.first_order += b.first_order;
+  mdbc_count_.zeroth_order += b.zeroth_order;
+  mdbc_count_.dry += b.dry;
+  mdbc_count_.kept += b.kept;
+}
+
 void Simulation::pass(bool first) {
   Timer t;
-  if (first) {
+  // mDBC at the first pass of a step: the boundary densities from the fluid around the ghost
+  // nodes, before the loop reads them. Under MPI the ghost nodes of border particles need the
+  // halo first, and the corrected densities go out with a refresh of the halo.
+  const bool correct = mdbc_ && first;
+  bool merged_ready = !first;
+  if (correct) {
+    if (ranks_ > 1) {
+      halo_->post_full(state_);
+      figures_.communication_seconds += t.seconds();
+      figures_.wait_seconds += halo_->finish_full(state_);
+      t.restart();
+      if (halo_->interior_rows().size() != state_.owned) build_merged();
+      merged_ready = true;
+    }
+    correct_boundaries();
+    figures_.compute_seconds += t.seconds();
+    t.restart();
+  }
+  const bool full_exchange = first && !correct;
+  if (full_exchange) {
     halo_->post_full(state_);
   } else {
     halo_->post_refresh(state_);
@@ -318,35 +409,10 @@ void Simulation::pass(bool first) {
   if (ranks_ == 1) return;
   ++passes_;
   if (arrived) ++passes_hidden_;
-  figures_.wait_seconds += first ? halo_->finish_full(state_) : halo_->finish_refresh(state_);
+  figures_.wait_seconds += full_exchange ? halo_->finish_full(state_) : halo_->finish_refresh(state_);
   if (interior.size() == state_.owned) return;  // no border particle on this rank
   t.restart();
-  if (first) {
-    // Border particles over the owned particles they may see and the halo together, sorted
-    // by (cell, id): their neighbour ranges hold what they hold on one rank.
-    const std::vector<std::uint8_t>& near = halo_->near_border();
-    merged_rows_.clear();
-    for (std::size_t r = 0; r < state_.owned; ++r)
-      if (near[r]) merged_rows_.push_back(static_cast<std::uint32_t>(r));
-    for (std::size_t r = state_.owned; r < state_.size(); ++r) merged_rows_.push_back(static_cast<std::uint32_t>(r));
-    merged_pos_.resize(3 * merged_rows_.size());
-    merged_id_.resize(merged_rows_.size());
-    for (std::size_t k = 0; k < merged_rows_.size(); ++k) {
-      const std::size_t r = merged_rows_[k];
-      for (int c = 0; c < 3; ++c) merged_pos_[3 * k + c] = state_.pos[3 * r + c];
-      merged_id_[k] = state_.id[r];
-    }
-    merged_.build(local_grid(merged_pos_), merged_pos_, merged_id_, scratch_);
-    const auto order = merged_.order();
-    row_of_sorted_.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) row_of_sorted_[k] = merged_rows_[order[k]];
-    border_targets_.clear();
-    const std::vector<std::uint8_t>& border = halo_->border();
-    for (std::size_t k = 0; k < row_of_sorted_.size(); ++k) {
-      const std::uint32_t r = row_of_sorted_[k];
-      if (r < state_.owned && border[r]) border_targets_.push_back(static_cast<std::uint32_t>(k));
-    }
-  }
+  if (!merged_ready) build_merged();
   interactor_->load(state_, merged_, row_of_sorted_);
   interactor_->compute(merged_, PassRows{row_of_sorted_, border_targets_}, derivatives_, &count_);
   figures_.compute_seconds += t.seconds();

@@ -23,6 +23,7 @@
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/exchange.hpp"
 #include "solver/physics/interactor.hpp"
+#include "solver/physics/mdbc.hpp"
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
@@ -80,6 +81,8 @@ class Simulation {
   double particle_load(std::size_t r) const;  ///< a row's weight: 1, or its measured cost
   void sort_particles();
   void pass(bool first);          ///< one interaction pass with the halo
+  void build_merged();            ///< the list of border, near-border and halo rows
+  void correct_boundaries();      ///< mDBC: boundary densities from their ghost nodes
   double step();                  ///< one time step; returns dt
   void exclude(double time, std::int64_t step);
   void share_exclusions(std::size_t first_new);
@@ -111,6 +114,9 @@ class Simulation {
   /// SPS viscosity: the owned rows take the stress the last pass computed, for the next one.
   void keep_sps_stress();
   void move_boundaries(double t0, double t1);
+  bool mdbc_ = false;             ///< Boundary 2
+  MdbcSettings mdbc_settings_;
+  MdbcCount mdbc_count_;          ///< the last correction's
   CellList cells_;                ///< owned rows (the state is sorted by it)
   CellList merged_;               ///< owned and halo rows, for border particles
   std::vector<std::uint32_t> row_of_sorted_, border_targets_, merged_rows_;

@@ -54,6 +54,7 @@ void ParticleState::permute(std::span<const std::uint32_t> order, ScratchArena& 
   permute_array<float, 3>(vel_prev, order, scratch);
   permute_array<float, 1>(rho_prev, order, scratch);
   permute_array<float, 6>(tau, order, scratch);
+  permute_array<float, 3>(normal, order, scratch);
 }
 
 void ParticleState::permute(std::span<const std::uint32_t> order) {
@@ -74,6 +75,7 @@ void ParticleState::compact(std::span<const std::uint8_t> keep) {
   compact_array<float, 3>(vel_prev, keep);
   compact_array<float, 1>(rho_prev, keep);
   compact_array<float, 6>(tau, keep);
+  compact_array<float, 3>(normal, keep);
   owned = kept_owned;
 }
 
@@ -117,12 +119,14 @@ void ParticleState::drop_halo() {
   id.resize(owned);
   mk.resize(owned);
   if (has_tau) tau.resize(6 * owned);
+  if (has_normal) normal.resize(3 * owned);
 }
 
 std::uint64_t ParticleState::bytes() const {
   return pos.capacity() * 8 + vel.capacity() * 4 + rho.capacity() * 4 + type.capacity() +
          id.capacity() * 8 + mk.capacity() * 2 + pos_prev.capacity() * 8 +
-         vel_prev.capacity() * 4 + rho_prev.capacity() * 4 + tau.capacity() * 4;
+         vel_prev.capacity() * 4 + rho_prev.capacity() * 4 + tau.capacity() * 4 +
+         normal.capacity() * 4;
 }
 
 ParticleState state_from_arrays(ParticleArrays&& a) {
@@ -134,6 +138,8 @@ ParticleState state_from_arrays(ParticleArrays&& a) {
   s.type = std::move(a.type);
   s.id = std::move(a.id);
   s.mk = std::move(a.mk);
+  s.normal = std::move(a.normal);
+  s.has_normal = !s.normal.empty();
   return s;
 }
 
@@ -145,6 +151,7 @@ ParticleArrays take_arrays(ParticleState&& s) {
   a.type = std::move(s.type);
   a.id = std::move(s.id);
   a.mk = std::move(s.mk);
+  if (s.has_normal) a.normal = std::move(s.normal);
   return a;
 }
 

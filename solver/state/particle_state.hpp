@@ -37,6 +37,12 @@ struct ParticleState {
   std::vector<float> tau;
   bool has_tau = false;
 
+  /// mDBC only: the vector from each owned particle to its ghost node (ParticleArrays::normal;
+  /// zero for fluid and for boundaries corrected by no ghost). Owned rows only: the halo does
+  /// not carry it (a rank corrects its own boundary particles); migration does.
+  std::vector<float> normal;
+  bool has_normal = false;
+
   std::uint64_t size() const { return id.size(); }
   /// Removes the halo rows (rows >= owned) of the fields a halo carries.
   void drop_halo();

@@ -27,6 +27,16 @@ add_test(NAME mpi_solver_ranks_tcp
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_tcp "3" 1.01 5
                  --mca btl tcp,self)
+# mDBC: ghost nodes need the halo before the loop, and the corrected densities go out again.
+add_test(NAME mpi_solver_ranks_mdbc_2d
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
+                 ${mpi_case_dir}/dambreak2d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_mdbc_2d "2 3" 1.01 5)
+add_test(NAME mpi_solver_ranks_mdbc_3d
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
+                 ${mpi_case_dir}/dambreak3d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_mdbc_3d "2 4" 1.0 1)
+add_test(NAME mpi_solver_restart_mdbc_2_to_3
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
+                 ${mpi_case_dir}/dambreak2d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_mdbc 2 3 0.1)
 add_test(NAME mpi_solver_restart_2_to_3
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart 2 3 0.1)
@@ -42,6 +52,7 @@ add_test(NAME mpi_solver_rank_failure
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/failure)
 set_tests_properties(mpi_solver_ranks_2d mpi_solver_ranks_3d mpi_solver_ranks_exclusions mpi_solver_ranks_waves mpi_solver_ranks_cost mpi_solver_ranks_tcp
                      mpi_solver_ranks_sps mpi_solver_restart_2_to_3 mpi_solver_restart_sps_2_to_3 mpi_solver_rank_failure
+                     mpi_solver_ranks_mdbc_2d mpi_solver_ranks_mdbc_3d mpi_solver_restart_mdbc_2_to_3
                      PROPERTIES LABELS "mpi" TIMEOUT 600 PROCESSORS 2)
 
 add_executable(test_mpi_exchange test_mpi_exchange.cpp)

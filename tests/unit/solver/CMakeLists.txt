@@ -5,3 +5,4 @@ breakwater_add_test(test_solver_runs SOURCES test_solver_runs.cpp LIBS solver_co
 target_include_directories(test_solver_runs PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 breakwater_add_test(test_time_step SOURCES test_time_step.cpp LIBS solver_core gencase_core LABELS solver)
 target_include_directories(test_time_step PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+breakwater_add_test(test_mdbc SOURCES test_mdbc.cpp LIBS solver_core LABELS solver)

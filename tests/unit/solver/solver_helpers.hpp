@@ -12,7 +12,9 @@
 namespace sph::test {
 
 /// A 2D water column (width w, height hgt) in a tank with walls, at dp; parameters appended.
-inline CaseText column_case(double dp, double w, double hgt, const std::string& params) {
+/// `layers`: the walls' <layers vdp> (empty: one layer).
+inline CaseText column_case(double dp, double w, double hgt, const std::string& params,
+                            const std::string& layers = "") {
   CaseText t;
   t.dp = std::to_string(dp);
   t.pointmin = R"(x="-0.1" y="0" z="-0.1")";
@@ -20,8 +22,8 @@ inline CaseText column_case(double dp, double w, double hgt, const std::string& 
   char box[512];
   std::snprintf(box, sizeof box,
                 R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="%g" y="2" z="%g"/></drawbox>
-<setmkbound mk="0"/><drawbox><boxfill>bottom | left | right</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)",
-                w, hgt);
+<setmkbound mk="0"/><drawbox><boxfill>bottom | left | right</boxfill>%s<point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)",
+                w, hgt, layers.empty() ? "" : ("<layers vdp=\"" + layers + "\"/>").c_str());
   t.mainlist = box;
   t.parameters = params;
   return t;

@@ -163,5 +163,80 @@ TEST(SolverRuns, StillWaterStaysAtRest) {
   EXPECT_NEAR(sum / n, expected, 0.05 * expected);
 }
 
+TEST(SolverRuns, MdbcSameBitsForOneAndTwoThreadsAndAcrossARestart) {
+  // mDBC: the boundary densities come from the fluid around the ghost nodes at each step's
+  // first pass; the normals are state the checkpoint must carry.
+  const std::string dir = test::fresh_dir("solver_mdbc");
+  const auto t = test::column_case(0.02, 0.4, 0.6, std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)", "0,1,2");
+  const std::string one = test::make_run(dir + "/one", t);
+  const std::string two = test::make_run(dir + "/two", t);
+  const std::string split = test::make_run(dir + "/split", t);
+  test::solve(one, 0.06, 0.02, 1);
+  test::solve(two, 0.06, 0.02, 2);
+  test::solve(split, 0.04, 0.02, 2);
+  test::solve(split, 0.06, 0.02, 1, true);
+  expect_same_particles(test::part_path(one, 3), test::part_path(two, 3));
+  expect_same_particles(test::part_path(one, 3), test::part_path(split, 3));
+  // The correction is live: the dynamic boundary condition gives other densities.
+  const std::string dbc = test::make_run(dir + "/dbc", test::column_case(0.02, 0.4, 0.6, kParams, "0,1,2"));
+  test::solve(dbc, 0.06, 0.02, 1);
+  EXPECT_NE(read_particle_file(test::part_path(one, 3)).rho, read_particle_file(test::part_path(dbc, 3)).rho);
+}
+
+TEST(SolverRuns, MdbcNeedsTheNormalsOfGencase) {
+  // A run directory made for the dynamic boundary condition has no normals: asking for mDBC
+  // in its case.xml is refused with the remedy, not run with zero normals.
+  const std::string dir = test::fresh_dir("solver_mdbc_no_normals");
+  const std::string run = test::make_run(dir, test::column_case(0.02, 0.4, 0.6, kParams));
+  std::ifstream in(run + "/case.xml");
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::size_t at = xml.find(R"("Boundary" value="1")");
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, 20, R"("Boundary" value="2")");
+  std::ofstream(run + "/case.xml") << xml;
+  try {
+    test::solve(run, 0.02, 0.02);
+    ADD_FAILURE() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("run gencase again"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SolverRuns, MdbcHoldsStillWaterWhereItStarted) {
+  // 2D tank with walls three layers thick (the kernel support), water 0.4 m deep at dp 0.02
+  // for 0.5 s with mDBC: the boundary takes the fluid's pressure extrapolated to it, so the
+  // bottom layer stays a spacing above the floor's particles (dp/2 from the boundary surface,
+  // where gencase put it), and the water stays at rest.
+  const std::string dir = test::fresh_dir("solver_mdbc_still");
+  const std::string params = std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)";
+  const std::string run = test::make_run(dir, test::column_case(0.02, 1.0, 0.4, params, "0,1,2"));
+  const std::string dbc = test::make_run(dir + "/dbc", test::column_case(0.02, 1.0, 0.4, kParams, "0,1,2"));
+  ASSERT_EQ(test::solve(run, 0.5, 0.25).exit_reason, "finished");
+  ASSERT_EQ(test::solve(dbc, 0.5, 0.25).exit_reason, "finished");
+  // Mean height of the bottom fluid layer (particles below 1.5 dp at the start) over the middle.
+  const auto bottom_layer = [](const std::string& rundir, double* vmax) {
+    const ParticleArrays p0 = read_particle_file(test::part_path(rundir, 0));
+    const ParticleArrays p = read_particle_file(test::part_path(rundir, 2));
+    double sum = 0;
+    int n = 0;
+    *vmax = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (p.type[i] != 3) continue;
+      *vmax = std::max(*vmax, static_cast<double>(std::hypot(p.vel[3 * i], p.vel[3 * i + 2])));
+      if (p0.pos[3 * i + 2] < 0.03 && p0.pos[3 * i] > 0.2 && p0.pos[3 * i] < 0.8) {
+        sum += p.pos[3 * i + 2];
+        ++n;
+      }
+    }
+    return sum / n;
+  };
+  double vmax = 0, vmax_dbc = 0;
+  const double z_mdbc = bottom_layer(run, &vmax);
+  const double z_dbc = bottom_layer(dbc, &vmax_dbc);
+  EXPECT_NEAR(z_mdbc, 0.02, 0.1 * 0.02) << "dbc: " << z_dbc;  // within a tenth of a spacing
+  EXPECT_LT(vmax, 0.05 * std::sqrt(9.81 * 0.4));
+}
+
 }  // namespace
 }  // namespace sph

@@ -1,0 +1,48 @@
+#pragma once
+// The normals of the modified dynamic boundary condition (mDBC, English et al. 2022): for each
+// boundary particle, the vector to its ghost node, the mirror image of the particle in the
+// boundary surface.
+
+#include <array>
+
+#include "case/case_def.hpp"
+#include "gencase/node_grid.hpp"
+#include "gencase/particles.hpp"
+
+namespace sph::gencase {
+
+/// What compute_boundary_normals() found (for the report).
+struct NormalsReport {
+  std::uint64_t wet_nodes = 0;     ///< lattice nodes fluid can reach
+  std::uint64_t with_normal = 0;   ///< boundary particles given a normal
+  std::uint64_t without = 0;       ///< fixed boundary particles beyond reach of any wet node
+  std::uint64_t moving = 0;        ///< moving boundary particles (left at zero: plain DBC)
+  /// Boundary layers a flat wall needs so that the support of a fluid particle dp/2 off its
+  /// surface holds boundary particles all the way: ceil(2h/dp - 1).
+  int layers_needed = 0;
+  /// Particles of a wall's fluid-facing layer (normal dp along an axis) with fewer boundary
+  /// nodes than layers_needed behind them: walls the fluid can be pushed through under mDBC,
+  /// which gives the wall the fluid's pressure and no more.
+  std::uint64_t thin_wall = 0;
+};
+
+/// Fills p.arrays.normal (3 floats per particle) from the drawn lattice.
+///
+/// The wet region is the set of lattice nodes that hold fluid, or are empty and joined to a
+/// fluid node by steps along the axes through fluid or empty nodes inside the simulation
+/// domain [domain[0], domain[1]]: the water of a tank and the air above it, not the inside of a
+/// closed obstacle nor what lies outside the domain. Each node stands for a cube (a square in
+/// 2D) of side dp, so the boundary surface is where boundary cubes meet wet ones, dp/2 beyond
+/// the boundary's outer layer. A fixed boundary particle's normal is twice the vector from it
+/// to the nearest point of the union of the wet cubes, searched within `reach` (the kernel
+/// support: a particle further from every wet node never sees fluid and keeps a zero normal).
+/// Where several nearest points lie at the same distance (a particle of a convex edge or
+/// corner, equally near the faces that meet there) their offsets add up: the ghost node is the
+/// particle's mirror image through the edge or corner. On a flat wall the particle k layers deep
+/// gets 2 (k + 1/2) dp along the wall's normal; in a concave corner the normal points to the
+/// corner of the wet region, at a convex one away from the solid's corner. Moving boundary particles keep
+/// zero normals (the dynamic boundary condition): their normals would have to follow the motion.
+NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid, const CaseDef& c,
+                                       const std::array<Vec3, 2>& domain, double reach);
+
+}  // namespace sph::gencase

@@ -1,0 +1,185 @@
+#include "solver/physics/mdbc.hpp"
+
+#include <cmath>
+
+#include "kernels/cubic_spline.hpp"
+#include "kernels/wendland.hpp"
+
+namespace sph::solver {
+namespace {
+
+/// The sums at one ghost node: the corrected-kernel system A u = b, with N = Dim + 1 unknowns
+/// (rho_g and minus its gradient; in 2D the axes x and z).
+template <int Dim>
+struct GhostSums {
+  static constexpr int N = Dim + 1;
+  double a[N][N] = {};
+  double b[N] = {};
+  double sum_w = 0;  // sum V W
+  double sum_mw = 0; // sum m W
+
+  /// One fluid particle at separation d = x_g - x_j (d[1] ignored in 2D), with W, F and its
+  /// volume and mass.
+  void add(const double d[3], double w, double f, double volume, double mass) {
+    double dv[N - 1];
+    if constexpr (Dim == 3) {
+      dv[0] = d[0];
+      dv[1] = d[1];
+      dv[2] = d[2];
+    } else {
+      dv[0] = d[0];
+      dv[1] = d[2];
+    }
+    const double vw = volume * w;
+    sum_w += vw;
+    sum_mw += mass * w;
+    a[0][0] += vw;
+    b[0] += mass * w;
+    for (int c = 0; c < N - 1; ++c) {
+      a[0][c + 1] += vw * dv[c];
+      const double vg = volume * f * dv[c];  // V grad W, component c
+      a[c + 1][0] += vg;
+      for (int e = 0; e < N - 1; ++e) a[c + 1][e + 1] += vg * dv[e];
+      b[c + 1] += mass * f * dv[c];
+    }
+  }
+
+  /// Solves A u = b by Gaussian elimination with partial pivoting; returns det A (0 when
+  /// singular, u untouched then).
+  double solve(double u[N]) const {
+    double m[N][N + 1];
+    for (int r = 0; r < N; ++r) {
+      for (int c = 0; c < N; ++c) m[r][c] = a[r][c];
+      m[r][N] = b[r];
+    }
+    double det = 1;
+    for (int c = 0; c < N; ++c) {
+      int p = c;
+      for (int r = c + 1; r < N; ++r)
+        if (std::abs(m[r][c]) > std::abs(m[p][c])) p = r;
+      if (m[p][c] == 0) return 0;
+      if (p != c) {
+        for (int k = 0; k <= N; ++k) std::swap(m[p][k], m[c][k]);
+        det = -det;
+      }
+      det *= m[c][c];
+      for (int r = c + 1; r < N; ++r) {
+        const double q = m[r][c] / m[c][c];
+        for (int k = c; k <= N; ++k) m[r][k] -= q * m[c][k];
+      }
+    }
+    for (int r = N - 1; r >= 0; --r) {
+      double v = m[r][N];
+      for (int k = r + 1; k < N; ++k) v -= m[r][k] * u[k];
+      u[r] = v / m[r][r];
+    }
+    return det;
+  }
+
+  /// The boundary particle's density, at xb - xg = -normal (components x y z).
+  double density(const MdbcSettings& s, const double back[3], float current, int* how) const {
+    if (sum_w < s.threshold) {
+      *how = 3;
+      return current;
+    }
+    if (!(a[0][0] > 0)) {
+      *how = 2;
+      return s.rho0;
+    }
+    double u[N];
+    const double det = solve(u);
+    if (std::abs(det) >= s.determinant_limit) {
+      *how = 0;
+      // grad rho = -u[1..]; rho_b = rho_g + grad rho . (x_b - x_g)
+      if constexpr (Dim == 3) return u[0] - (u[1] * back[0] + u[2] * back[1] + u[3] * back[2]);
+      else return u[0] - (u[1] * back[0] + u[2] * back[2]);
+    }
+    *how = 1;
+    return sum_mw / sum_w;
+  }
+};
+
+template <int Dim, class Kernel>
+double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const double* xb, const double* xg,
+                          std::span<const double> xj, std::span<const float> rhoj, float current, int* how) {
+  GhostSums<Dim> g;
+  const double support2 = kernel.support() * kernel.support();
+  for (std::size_t j = 0; j < rhoj.size(); ++j) {
+    const double d[3] = {xg[0] - xj[3 * j], Dim == 3 ? xg[1] - xj[3 * j + 1] : 0.0, xg[2] - xj[3 * j + 2]};
+    const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (!(r2 < support2)) continue;
+    const double r = std::sqrt(r2);
+    g.add(d, kernel.w(r), kernel.grad_factor(r), s.mass_fluid / rhoj[j], s.mass_fluid);
+  }
+  const double back[3] = {xb[0] - xg[0], xb[1] - xg[1], xb[2] - xg[2]};
+  return g.density(s, back, current, how);
+}
+
+template <int Dim, class Kernel>
+MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                  std::span<const std::uint32_t> targets, const MdbcSettings& s) {
+  const Kernel kernel(s.h);
+  const double support2 = kernel.support() * kernel.support();
+  const std::uint32_t* row_of = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
+  const std::int64_t n = static_cast<std::int64_t>(targets.empty() ? cells.size() : targets.size());
+  const double* pos = st.pos.data();
+  const float* rho = st.rho.data();
+  const std::uint8_t* type = st.type.data();
+  const float* normal = st.normal.data();
+  const auto fluid = static_cast<std::uint8_t>(ParticleType::kFluid);
+  std::uint64_t first = 0, zeroth = 0, dry = 0, kept = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : first, zeroth, dry, kept)
+  for (std::int64_t t = 0; t < n; ++t) {
+    const std::uint32_t k = targets.empty() ? static_cast<std::uint32_t>(t) : targets[t];
+    const std::uint32_t r = row_of ? row_of[k] : k;
+    if (type[r] == fluid) continue;
+    const float* nb = normal + 3 * r;
+    if (nb[0] == 0.0f && nb[1] == 0.0f && nb[2] == 0.0f) continue;
+    const double xb[3] = {pos[3 * r], pos[3 * r + 1], pos[3 * r + 2]};
+    const double xg[3] = {xb[0] + nb[0], xb[1] + nb[1], xb[2] + nb[2]};
+    GhostSums<Dim> g;
+    cells.for_each_neighbour_range(cells.grid().coords(xg[0], xg[1], xg[2]), [&](std::uint32_t lo, std::uint32_t hi) {
+      for (std::uint32_t q = lo; q < hi; ++q) {
+        const std::uint32_t j = row_of ? row_of[q] : q;
+        if (type[j] != fluid) continue;
+        const double d[3] = {xg[0] - pos[3 * j], Dim == 3 ? xg[1] - pos[3 * j + 1] : 0.0, xg[2] - pos[3 * j + 2]};
+        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        if (!(r2 < support2)) continue;
+        const double rr = std::sqrt(r2);
+        g.add(d, kernel.w(rr), kernel.grad_factor(rr), s.mass_fluid / rho[j], s.mass_fluid);
+      }
+    });
+    const double back[3] = {-double(nb[0]), -double(nb[1]), -double(nb[2])};
+    int how = 0;
+    const double value = g.density(s, back, st.rho[r], &how);
+    st.rho[r] = static_cast<float>(value);
+    first += how == 0;
+    zeroth += how == 1;
+    dry += how == 2;
+    kept += how == 3;
+  }
+  return {first, zeroth, dry, kept};
+}
+
+}  // namespace
+
+double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg, std::span<const double> xj,
+                    std::span<const float> rhoj, float current, int* how) {
+  if (s.dim == 2)
+    return s.cubic ? density_from_lists<2>(s, CubicSplineKernel<2, double>(s.h), xb, xg, xj, rhoj, current, how)
+                   : density_from_lists<2>(s, WendlandKernel<2, double>(s.h), xb, xg, xj, rhoj, current, how);
+  return s.cubic ? density_from_lists<3>(s, CubicSplineKernel<3, double>(s.h), xb, xg, xj, rhoj, current, how)
+                 : density_from_lists<3>(s, WendlandKernel<3, double>(s.h), xb, xg, xj, rhoj, current, how);
+}
+
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                       std::span<const std::uint32_t> targets, const MdbcSettings& settings) {
+  if (!s.has_normal || s.normal.size() < 3 * s.owned) return {};
+  if (settings.dim == 2)
+    return settings.cubic ? correct<2, CubicSplineKernel<2, double>>(s, cells, row_of_sorted, targets, settings)
+                          : correct<2, WendlandKernel<2, double>>(s, cells, row_of_sorted, targets, settings);
+  return settings.cubic ? correct<3, CubicSplineKernel<3, double>>(s, cells, row_of_sorted, targets, settings)
+                        : correct<3, WendlandKernel<3, double>>(s, cells, row_of_sorted, targets, settings);
+}
+
+}  // namespace sph::solver

@@ -1,0 +1,66 @@
+#pragma once
+// The modified dynamic boundary condition (mDBC) of English et al. (2022), as DualSPHysics
+// applies it: at the start of each step (the Symplectic predictor's pass; every Verlet step)
+// the density of a boundary particle is extrapolated from the fluid around its ghost node,
+// the particle's mirror image in the boundary surface (position + normal, the normals come
+// from gencase):
+//   [rho_g, -grad rho_g] = A^-1 [sum_j m_j W_gj, sum_j m_j grad W_gj],
+//   A = sum_j V_j [[W_gj, W_gj d_j^T], [grad W_gj, grad W_gj d_j^T]],  d_j = x_g - x_j,
+// over the fluid particles j within 2h of the ghost node (V_j = m_j / rho_j, grad W_gj =
+// F(r) d_j), the first-order consistent (linear) kernel correction of Liu & Liu (2006); then
+//   rho_b = rho_g + grad rho_g . (x_b - x_g).
+// Where det A < 1e-3 (a ghost node near the free surface) the Shepard value sum m W / sum V W
+// is used; a ghost node with no fluid gives rho0; one whose kernel sum sum V W is below
+// MdbcThreshold keeps the particle's density. The boundary velocity stays zero (SlipMode 1):
+// the fluid is held by the boundary's pressure, which now matches the fluid's at the wall.
+//
+// A.J.C. English, J.M. Dominguez, R. Vacondio, A.J.C. Crespo, P.K. Stansby, S.J. Lind,
+// L. Chiapponi, M. Gomez-Gesteira, "Modified dynamic boundary conditions (mDBC) for
+// general-purpose smoothed particle hydrodynamics (SPH): application to tank sloshing, dam
+// break and fish pass problems", Comp. Part. Mech. 9 (2022) 1-15.
+//
+// Determinism: each corrected particle writes only its own density, and its sums run over its
+// neighbour ranges in (cell, id) order in double precision, so the result is the same for any
+// number of threads and, with a complete halo around the ghost node, of ranks.
+
+#include <cstdint>
+#include <span>
+
+#include "neighbour/cell_list.hpp"
+#include "solver/state/particle_state.hpp"
+
+namespace sph::solver {
+
+struct MdbcSettings {
+  int dim = 3;
+  bool cubic = false;        ///< kernel: cubic spline, else Wendland
+  double h = 0;
+  double rho0 = 1000;
+  double mass_fluid = 0;
+  double threshold = 0;      ///< MdbcThreshold: least sum V W at the ghost node
+  double determinant_limit = 1e-3;
+};
+
+/// How the corrected particles of one call went.
+struct MdbcCount {
+  std::uint64_t first_order = 0;   ///< det A >= limit
+  std::uint64_t zeroth_order = 0;  ///< Shepard value
+  std::uint64_t dry = 0;           ///< no fluid at the ghost node: rho0
+  std::uint64_t kept = 0;          ///< kernel sum below MdbcThreshold: unchanged
+};
+
+/// The density extrapolated to a boundary particle at `xb` whose ghost node is `xg`, from the
+/// fluid particles `j` (positions xj, 3 per particle; densities rhoj) given; `*how` says which
+/// branch (0 first order, 1 zeroth order, 2 dry, 3 kept). `current` is returned when kept.
+/// For the tests and for mdbc_correct, which calls it with each particle's candidates.
+double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg,
+                    std::span<const double> xj, std::span<const float> rhoj, float current, int* how);
+
+/// Corrects the density of the boundary rows with a non-zero normal among `targets` (sorted
+/// positions of `cells`; empty: every position) from the fluid rows of `s` in `cells`.
+/// `row_of_sorted` maps a sorted position to its state row (empty: the same). Each target must
+/// be an owned row; the state's rows must hold every particle within 2h of its ghost node.
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                       std::span<const std::uint32_t> targets, const MdbcSettings& settings);
+
+}  // namespace sph::solver

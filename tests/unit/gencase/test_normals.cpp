@@ -1,0 +1,113 @@
+// mDBC normals from the drawn lattice: the mirror of each boundary particle in the boundary
+// surface, dp/2 beyond the last boundary layer, on flat walls, in corners and around a closed
+// obstacle; only with Boundary 2.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "draw_helpers.hpp"
+#include "gencase/generate.hpp"
+#include "io/particle_file.hpp"
+
+namespace sph {
+namespace {
+
+constexpr const char* kMdbc = R"(<parameter key="Boundary" value="2"/>)";
+
+/// A 2D tank 1 x 1 with walls three layers thick (outwards), water 0.4 deep, at dp 0.02.
+test::CaseText tank_2d() {
+  test::CaseText t;
+  t.dp = "0.02";
+  t.pointmin = R"(x="-0.2" y="0" z="-0.2")";
+  t.pointmax = R"(x="1.2" y="0" z="1.2")";
+  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="0.4"/></drawbox>
+    <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right</boxfill><layers vdp="0,1,2"/><point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
+  t.parameters += kMdbc;
+  return t;
+}
+
+/// The normal, in units of dp, of the boundary particle at (x, z).
+std::array<double, 3> normal_at(const ParticleArrays& a, double dp, double x, double y, double z) {
+  for (std::size_t r = 0; r < a.size(); ++r) {
+    if (a.type[r] == 3) continue;
+    if (std::abs(a.pos[3 * r] - x) < 1e-9 && std::abs(a.pos[3 * r + 1] - y) < 1e-9 && std::abs(a.pos[3 * r + 2] - z) < 1e-9)
+      return {a.normal[3 * r] / dp, a.normal[3 * r + 1] / dp, a.normal[3 * r + 2] / dp};
+  }
+  ADD_FAILURE() << "no boundary particle at " << x << " " << y << " " << z;
+  return {};
+}
+
+void expect_normal(const std::array<double, 3>& n, double x, double y, double z) {
+  EXPECT_NEAR(n[0], x, 1e-5);
+  EXPECT_NEAR(n[1], y, 1e-5);
+  EXPECT_NEAR(n[2], z, 1e-5);
+}
+
+TEST(Normals, FlatWallsGiveTwiceTheDistanceToTheSurfaceAndCornersPointToTheCorner) {
+  const std::string dir = test::fresh_dir("normals_2d");
+  const auto r = gencase::generate_case(test::write_text(dir + "/t_Def.xml", tank_2d().str()), dir + "/run");
+  EXPECT_TRUE(r.mdbc);
+  const ParticleArrays a = read_particle_file(dir + "/run/initial.h5");
+  ASSERT_EQ(a.normal.size(), 3 * a.size());
+  const double dp = 0.02;
+  // Floor, layers 0 1 2 below the face z = 0: 2 (k + 1/2) dp upwards.
+  expect_normal(normal_at(a, dp, 0.5, 0, 0), 0, 0, 1);
+  expect_normal(normal_at(a, dp, 0.5, 0, -0.02), 0, 0, 3);
+  expect_normal(normal_at(a, dp, 0.5, 0, -0.04), 0, 0, 5);
+  // Left and right walls, above the water too (the air of the tank is wet: water goes there).
+  expect_normal(normal_at(a, dp, -0.04, 0, 0.3), 5, 0, 0);
+  expect_normal(normal_at(a, dp, 1.0, 0, 0.8), -1, 0, 0);
+  // The corner nodes: to the corner of the wet region (dp/2, dp/2).
+  expect_normal(normal_at(a, dp, 0, 0, 0), 1, 0, 1);
+  expect_normal(normal_at(a, dp, -0.02, 0, -0.02), 3, 0, 3);
+  expect_normal(normal_at(a, dp, 1.02, 0, 0), -3, 0, 1);
+  // The top of the inner face is a convex corner (air above, water side beside it): its ghost
+  // node is its mirror image through the corner.
+  expect_normal(normal_at(a, dp, 0, 0, 1.0), 1, 0, 1);
+  // Fluid rows carry zero.
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    if (a.type[k] == 3) {
+      ASSERT_EQ(a.normal[3 * k] * a.normal[3 * k] + a.normal[3 * k + 2] * a.normal[3 * k + 2], 0.0f);
+    }
+  }
+  // Without Boundary 2 there are no normals.
+  test::CaseText dbc = tank_2d();
+  dbc.parameters.erase(dbc.parameters.find(kMdbc));
+  const auto r2 = gencase::generate_case(test::write_text(dir + "/d_Def.xml", dbc.str()), dir + "/dbc");
+  EXPECT_FALSE(r2.mdbc);
+  EXPECT_TRUE(read_particle_file(dir + "/dbc/initial.h5").normal.empty());
+}
+
+TEST(Normals, AClosedObstacleFacesOutwardsAndItsInsideIsDry) {
+  // A 3D tank with a hollow column (faces drawn, inside cut out): its wall particles face the
+  // water around it, and the empty nodes inside it, which no water can reach, are not wet
+  // (were they, a face particle would be as near the inside as the outside, and the two
+  // offsets would cancel).
+  test::CaseText t;
+  t.dp = "0.05";
+  t.pointmin = R"(x="-0.5" y="-0.5" z="-0.5")";
+  t.pointmax = R"(x="1.5" y="1.5" z="1.5")";
+  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0"/><size x="1" y="1" z="0.3"/></drawbox>
+    <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0"/><size x="1" y="1" z="0.6"/></drawbox>
+    <setmkvoid/><drawbox><boxfill>solid</boxfill><point x="0.4" y="0.4" z="0"/><size x="0.2" y="0.2" z="0.4"/></drawbox>
+    <setmkbound mk="1"/><drawbox><boxfill>top | left | right | front | back</boxfill><point x="0.4" y="0.4" z="0"/><size x="0.2" y="0.2" z="0.4"/></drawbox>)";
+  t.parameters += kMdbc;
+  const std::string dir = test::fresh_dir("normals_3d");
+  const auto r = gencase::generate_case(test::write_text(dir + "/t_Def.xml", t.str()), dir + "/run");
+  const ParticleArrays a = read_particle_file(dir + "/run/initial.h5");
+  const double dp = 0.05;
+  expect_normal(normal_at(a, dp, 0.4, 0.5, 0.2), -1, 0, 0);   // column face x = 0.4: towards -x
+  expect_normal(normal_at(a, dp, 0.6, 0.5, 0.2), 1, 0, 0);
+  expect_normal(normal_at(a, dp, 0.5, 0.6, 0.2), 0, 1, 0);
+  expect_normal(normal_at(a, dp, 0.5, 0.5, 0.4), 0, 0, 1);    // its top
+  expect_normal(normal_at(a, dp, 0.4, 0.4, 0.4), -1, -1, 1);  // a convex corner: to the corner
+  expect_normal(normal_at(a, dp, 0.2, 0.3, 0), 0, 0, 1);      // the tank floor outside it
+  expect_normal(normal_at(a, dp, 0.4, 0.5, 0), -1, 0, 1);     // the column's foot: a concave edge
+  EXPECT_EQ(r.normals.moving, 0u);
+  EXPECT_EQ(r.normals.with_normal, r.counts[0]);
+}
+
+}  // namespace
+}  // namespace sph
