@@ -4,8 +4,8 @@ still-water tank (cases/still_water_2d) at a ladder of dp for the main option se
 per run and the Pareto picture.
 
 Each option set changes one thing from the case's own options (Symplectic, Wendland,
-Fourtakas density diffusion 0.1, artificial viscosity): Verlet; cubic spline; no density
-diffusion; Molteni-Colagrossi.
+Fourtakas density diffusion 0.1, artificial viscosity, DBC): Verlet; cubic spline; no density
+diffusion; Molteni-Colagrossi; mDBC.
 
 - dambreak2d: tests/validation/dambreak2d.py runs gencase and the solver and measures the surge
   front against the experiment; the error is the RMS of the relative error of x/a over the data
@@ -46,6 +46,7 @@ OPTION_SETS = {
     "cubic": {"Kernel": "1"},
     "no-diffusion": {"DensityDT": "0"},
     "molteni": {"DensityDT": "1"},
+    "mdbc": {"Boundary": "2"},
 }
 
 

@@ -105,6 +105,11 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
       r.files.push_back("geometry/" + s.file + "_Dp.vtp");
     }
   }
+  if (r.mdbc) {
+    make_directory(geometry);
+    write_normals_vtp(geometry + "/Normals.vtp", particles.arrays);
+    r.files.push_back("geometry/Normals.vtp");
+  }
   write_particle_file((std::filesystem::path(outdir) / "initial.h5").string(),
                       header_for(r, c), particles.arrays, 0);
   r.files.push_back("initial.h5");

@@ -2,6 +2,9 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkPointData.h>
+#include <vtkTypeUInt64Array.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -33,6 +36,43 @@ void write_shapes_vtp(const std::string& path, const std::vector<ShapeRecord>& s
   poly->SetPolys(cells);
   poly->GetCellData()->AddArray(mk);
 
+  write_vtp_atomically(path, poly);
+}
+
+void write_normals_vtp(const std::string& path, const ParticleArrays& a) {
+  std::vector<std::size_t> rows;
+  for (std::size_t r = 0; r < a.size(); ++r)
+    if (a.normal[3 * r] != 0.0f || a.normal[3 * r + 1] != 0.0f || a.normal[3 * r + 2] != 0.0f) rows.push_back(r);
+  const auto n = static_cast<vtkIdType>(rows.size());
+  vtkNew<vtkPolyData> poly;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(n);
+  vtkNew<vtkCellArray> verts;
+  vtkNew<vtkFloatArray> normal;
+  normal->SetName("normal");
+  normal->SetNumberOfComponents(3);
+  normal->SetNumberOfTuples(n);
+  vtkNew<vtkUnsignedShortArray> mk;
+  mk->SetName("mk");
+  mk->SetNumberOfValues(n);
+  vtkNew<vtkTypeUInt64Array> id;
+  id->SetName("id");
+  id->SetNumberOfValues(n);
+  for (vtkIdType k = 0; k < n; ++k) {
+    const std::size_t r = rows[static_cast<std::size_t>(k)];
+    points->SetPoint(k, a.pos[3 * r], a.pos[3 * r + 1], a.pos[3 * r + 2]);
+    normal->SetTypedTuple(k, a.normal.data() + 3 * r);
+    mk->SetValue(k, a.mk[r]);
+    id->SetValue(k, a.id[r]);
+    verts->InsertNextCell(1, &k);
+  }
+  poly->SetPoints(points);
+  poly->SetVerts(verts);
+  poly->GetPointData()->AddArray(normal);
+  poly->GetPointData()->SetActiveVectors("normal");
+  poly->GetPointData()->AddArray(mk);
+  poly->GetPointData()->AddArray(id);
   write_vtp_atomically(path, poly);
 }
 

@@ -53,6 +53,7 @@
             <parameter key="DensityDT" value="2" comment="Fourtakas" />
             <parameter key="DensityDTvalue" value="0.1" />
             <parameter key="Shifting" value="0" />
+            <parameter key="Boundary" value="1" comment="1 DBC, 2 mDBC (bench/runtime_error.py compares them)" />
             <parameter key="CoefDtMin" value="0.05" />
             <parameter key="DtIni" value="0" />
             <parameter key="DtMin" value="0" />

@@ -61,6 +61,7 @@
             <parameter key="DensityDT" value="2" comment="Fourtakas" />
             <parameter key="DensityDTvalue" value="0.1" />
             <parameter key="Shifting" value="0" />
+            <parameter key="Boundary" value="2" comment="mDBC: the boundary takes the fluid's pressure at the walls, so the water stays against them (docs/VALIDATION.md: P1 3.5 times too high under DBC, 1.7 under mDBC at dp 0.02)" />
             <parameter key="CoefDtMin" value="0.05" />
             <parameter key="DtIni" value="0" />
             <parameter key="DtMin" value="0" />

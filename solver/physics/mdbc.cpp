@@ -117,8 +117,23 @@ double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const dou
 
 template <int Dim, class Kernel>
 MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                  std::span<const std::uint32_t> targets, const MdbcSettings& s) {
+                  std::span<const std::uint32_t> targets, const MdbcSettings& s, ScratchArena& scratch) {
   const Kernel kernel(s.h);
+  // fluid_before[k]: fluid particles among sorted positions [0, k). A neighbour range with no
+  // fluid (a wall's own rows, the air) is skipped without being read: the result is the same.
+  const ScratchArena::Scope scope(scratch);
+  const std::size_t ns = cells.size();
+  std::uint32_t* const fluid_before = scratch.take<std::uint32_t>(ns + 1).data();
+  {
+    const std::uint32_t* row = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
+    const auto fl = static_cast<std::uint8_t>(ParticleType::kFluid);
+    std::uint32_t c = 0;
+    for (std::size_t k = 0; k < ns; ++k) {
+      fluid_before[k] = c;
+      c += st.type[row ? row[k] : k] == fl ? 1u : 0u;
+    }
+    fluid_before[ns] = c;
+  }
   const double support2 = kernel.support() * kernel.support();
   const std::uint32_t* row_of = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
   const std::int64_t n = static_cast<std::int64_t>(targets.empty() ? cells.size() : targets.size());
@@ -128,7 +143,7 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
   const float* normal = st.normal.data();
   const auto fluid = static_cast<std::uint8_t>(ParticleType::kFluid);
   std::uint64_t first = 0, zeroth = 0, dry = 0, kept = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : first, zeroth, dry, kept)
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : first, zeroth, dry, kept) if (n >= 4096)
   for (std::int64_t t = 0; t < n; ++t) {
     const std::uint32_t k = targets.empty() ? static_cast<std::uint32_t>(t) : targets[t];
     const std::uint32_t r = row_of ? row_of[k] : k;
@@ -139,6 +154,7 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
     const double xg[3] = {xb[0] + nb[0], xb[1] + nb[1], xb[2] + nb[2]};
     GhostSums<Dim> g;
     cells.for_each_neighbour_range(cells.grid().coords(xg[0], xg[1], xg[2]), [&](std::uint32_t lo, std::uint32_t hi) {
+      if (fluid_before[hi] == fluid_before[lo]) return;
       for (std::uint32_t q = lo; q < hi; ++q) {
         const std::uint32_t j = row_of ? row_of[q] : q;
         if (type[j] != fluid) continue;
@@ -173,13 +189,19 @@ double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg, s
 }
 
 MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                       std::span<const std::uint32_t> targets, const MdbcSettings& settings) {
+                       std::span<const std::uint32_t> targets, const MdbcSettings& settings, ScratchArena& scratch) {
   if (!s.has_normal || s.normal.size() < 3 * s.owned) return {};
   if (settings.dim == 2)
-    return settings.cubic ? correct<2, CubicSplineKernel<2, double>>(s, cells, row_of_sorted, targets, settings)
-                          : correct<2, WendlandKernel<2, double>>(s, cells, row_of_sorted, targets, settings);
-  return settings.cubic ? correct<3, CubicSplineKernel<3, double>>(s, cells, row_of_sorted, targets, settings)
-                        : correct<3, WendlandKernel<3, double>>(s, cells, row_of_sorted, targets, settings);
+    return settings.cubic ? correct<2, CubicSplineKernel<2, double>>(s, cells, row_of_sorted, targets, settings, scratch)
+                          : correct<2, WendlandKernel<2, double>>(s, cells, row_of_sorted, targets, settings, scratch);
+  return settings.cubic ? correct<3, CubicSplineKernel<3, double>>(s, cells, row_of_sorted, targets, settings, scratch)
+                        : correct<3, WendlandKernel<3, double>>(s, cells, row_of_sorted, targets, settings, scratch);
+}
+
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                       std::span<const std::uint32_t> targets, const MdbcSettings& settings) {
+  ScratchArena scratch;
+  return mdbc_correct(s, cells, row_of_sorted, targets, settings, scratch);
 }
 
 }  // namespace sph::solver

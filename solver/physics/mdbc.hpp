@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <span>
 
+#include "core/scratch_arena.hpp"
 #include "neighbour/cell_list.hpp"
 #include "solver/state/particle_state.hpp"
 
@@ -60,6 +61,11 @@ double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg,
 /// positions of `cells`; empty: every position) from the fluid rows of `s` in `cells`.
 /// `row_of_sorted` maps a sorted position to its state row (empty: the same). Each target must
 /// be an owned row; the state's rows must hold every particle within 2h of its ghost node.
+/// Scratch (4 bytes per sorted position: fluid counts, to skip neighbour ranges without fluid)
+/// from `scratch`.
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                       std::span<const std::uint32_t> targets, const MdbcSettings& settings, ScratchArena& scratch);
+/// Same, with scratch of its own.
 MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
                        std::span<const std::uint32_t> targets, const MdbcSettings& settings);
 

@@ -342,11 +342,11 @@ void Simulation::correct_boundaries() {
   // Interior rows see owned particles only: the owned list, whose sorted positions are the
   // state's rows. Border rows see the halo too: the merged list.
   if (ranks_ == 1) {
-    mdbc_count_ = mdbc_correct(state_, cells_, {}, {}, mdbc_settings_);
+    mdbc_count_ = mdbc_correct(state_, cells_, {}, {}, mdbc_settings_, scratch_);
     return;
   }
-  mdbc_count_ = mdbc_correct(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_);
-  const MdbcCount b = mdbc_correct(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_);
+  mdbc_count_ = mdbc_correct(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_, scratch_);
+  const MdbcCount b = mdbc_correct(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_, scratch_);
   mdbc_count_.first_order += b.first_order;
   mdbc_count_.zeroth_order += b.zeroth_order;
   mdbc_count_.dry += b.dry;
@@ -669,9 +669,10 @@ RunResult Simulation::run() {
   say(format("Breakwater solver: %s, %dD, %llu particles (%llu fluid), %d rank%s x %d threads", options_.rundir.c_str(),
              constants_.dim, static_cast<unsigned long long>(particles_at_start),
              static_cast<unsigned long long>(initial_fluid_), ranks_, ranks_ == 1 ? "" : "s", threads));
-  say(format("Physics: kernel %s, viscosity %s (%g), density diffusion %s (%g), %s", interactor_->kernel_name.c_str(),
+  say(format("Physics: kernel %s, viscosity %s (%g), density diffusion %s (%g), %s, boundary %s", interactor_->kernel_name.c_str(),
              interactor_->viscosity_name.c_str(), case_.parameters.visco, interactor_->diffusion_name.c_str(),
-             case_.parameters.density_dt_value, case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet"));
+             case_.parameters.density_dt_value, case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet",
+             mdbc_ ? "mDBC" : "DBC"));
   say(format("h %.6g, cs0 %.6g, dt_min %.3g, TimeMax %g, TimeOut %g", constants_.h, dt_rule_.cs0, dt_rule_.dt_min,
              time_max_, time_out_));
   if (ranks_ > 1) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include "draw_helpers.hpp"
@@ -49,6 +50,7 @@ TEST(Normals, FlatWallsGiveTwiceTheDistanceToTheSurfaceAndCornersPointToTheCorne
   const std::string dir = test::fresh_dir("normals_2d");
   const auto r = gencase::generate_case(test::write_text(dir + "/t_Def.xml", tank_2d().str()), dir + "/run");
   EXPECT_TRUE(r.mdbc);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/run/geometry/Normals.vtp"));  // for ParaView
   const ParticleArrays a = read_particle_file(dir + "/run/initial.h5");
   ASSERT_EQ(a.normal.size(), 3 * a.size());
   const double dp = 0.02;
