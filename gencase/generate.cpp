@@ -84,10 +84,6 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
           " boundary layers behind them (the kernel support, 2h): mDBC gives a wall the fluid's pressure and no "
           "more, so water can be pushed through a thinner wall; draw the walls thicker (<layers vdp=\"0,1,2\"/> "
           "inside each drawbox) or use Boundary 1");
-    if (r.normals.moving > 0)
-      r.warnings.push_back(std::to_string(r.normals.moving) +
-                           " moving boundary particles keep the dynamic boundary condition (mDBC "
-                           "applies to fixed boundaries)");
   }
   r.particle_bytes = particles.arrays.size() * (8 + 1 + 2 + 24 + 12 + 4 + (r.mdbc ? 12 : 0));
   grid.release();  // the node codes are not needed for writing

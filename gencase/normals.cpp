@@ -67,10 +67,7 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
   for (std::int64_t r = 0; r < static_cast<std::int64_t>(rows); ++r) {
     const auto t = static_cast<ParticleType>(a.type[r]);
     if (t == ParticleType::kFluid) continue;
-    if (t != ParticleType::kFixed) {
-      ++moving;
-      continue;
-    }
+    if (t != ParticleType::kFixed) ++moving;
     const Vec3 x{a.pos[3 * r], a.pos[3 * r + 1], a.pos[3 * r + 2]};
     const std::int64_t ci = grid.snap(0, x.x), cj = three ? grid.snap(1, x.y) : 0, ck = grid.snap(2, x.z);
     // The nearest points; several at the same distance (a convex edge or corner, where the

@@ -15,8 +15,8 @@ namespace sph::gencase {
 struct NormalsReport {
   std::uint64_t wet_nodes = 0;     ///< lattice nodes fluid can reach
   std::uint64_t with_normal = 0;   ///< boundary particles given a normal
-  std::uint64_t without = 0;       ///< fixed boundary particles beyond reach of any wet node
-  std::uint64_t moving = 0;        ///< moving boundary particles (left at zero: plain DBC)
+  std::uint64_t without = 0;       ///< boundary particles beyond reach of any wet node
+  std::uint64_t moving = 0;        ///< moving boundary particles among them
   /// Boundary layers a flat wall needs so that the support of a fluid particle dp/2 off its
   /// surface holds boundary particles all the way: ceil(2h/dp - 1).
   int layers_needed = 0;
@@ -33,15 +33,17 @@ struct NormalsReport {
 /// domain [domain[0], domain[1]]: the water of a tank and the air above it, not the inside of a
 /// closed obstacle nor what lies outside the domain. Each node stands for a cube (a square in
 /// 2D) of side dp, so the boundary surface is where boundary cubes meet wet ones, dp/2 beyond
-/// the boundary's outer layer. A fixed boundary particle's normal is twice the vector from it
+/// the boundary's outer layer. A boundary particle's normal is twice the vector from it
 /// to the nearest point of the union of the wet cubes, searched within `reach` (the kernel
 /// support: a particle further from every wet node never sees fluid and keeps a zero normal).
 /// Where several nearest points lie at the same distance (a particle of a convex edge or
 /// corner, equally near the faces that meet there) their offsets add up: the ghost node is the
 /// particle's mirror image through the edge or corner. On a flat wall the particle k layers deep
 /// gets 2 (k + 1/2) dp along the wall's normal; in a concave corner the normal points to the
-/// corner of the wet region, at a convex one away from the solid's corner. Moving boundary particles keep
-/// zero normals (the dynamic boundary condition): their normals would have to follow the motion.
+/// corner of the wet region, at a convex one away from the solid's corner. Moving boundaries
+/// get normals as drawn (at t = 0); the solver turns them with the motion. A layer as near the
+/// wet region on two opposite sides (the middle of a thin plate wet on both) gets a zero
+/// normal: it keeps the dynamic boundary condition.
 NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid, const CaseDef& c,
                                        const std::array<Vec3, 2>& domain, double reach);
 

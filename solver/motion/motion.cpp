@@ -129,6 +129,13 @@ void MotionSet::move(MovingRows rows, double t0, double t1) const {
     p[0] = q.x;
     p[1] = q.y;
     p[2] = q.z;
+    if (!rows.normal.empty()) {
+      float* nr = &rows.normal[3 * i];
+      const Vec3 r = step[static_cast<std::size_t>(s)].rotate({nr[0], nr[1], nr[2]});
+      nr[0] = static_cast<float>(r.x);
+      nr[1] = static_cast<float>(r.y);
+      nr[2] = static_cast<float>(r.z);
+    }
     const Vec3 v = field[static_cast<std::size_t>(s)].at(q);
     float* u = &rows.vel[3 * i];
     u[0] = static_cast<float>(v.x);

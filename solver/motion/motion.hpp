@@ -37,6 +37,8 @@ struct MovingRows {
   std::span<float> vel;
   std::span<const std::uint8_t> type;  ///< ParticleType codes; only kMoving rows are touched
   std::span<const std::uint16_t> mk;   ///< stored mk (mkbound + fluidcount + 1)
+  /// mDBC: the rows' normals (x y z per row, or empty), turned with the bodies by move().
+  std::span<float> normal = {};
 };
 
 class MotionSet {
@@ -65,7 +67,8 @@ class MotionSet {
   Vec3 velocity(int mkbound, double t, const Vec3& p) const;
   RigidVelocity velocity_field(int mkbound, double t) const;
 
-  /// Moves every kMoving row from t0 to t1 and sets its velocity to the one at t1. OpenMP over
+  /// Moves every kMoving row from t0 to t1, sets its velocity to the one at t1 and turns its
+  /// normal (when rows carry them) with the body's rotation. OpenMP over
   /// rows; each row's result depends on that row alone (the same bits for any thread count).
   void move(MovingRows rows, double t0, double t1) const;
   /// Sets the velocity of every kMoving row to the one at time t, positions unchanged (the

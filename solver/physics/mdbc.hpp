@@ -11,8 +11,9 @@
 //   rho_b = rho_g + grad rho_g . (x_b - x_g).
 // Where det A < 1e-3 (a ghost node near the free surface) the Shepard value sum m W / sum V W
 // is used; a ghost node with no fluid gives rho0; one whose kernel sum sum V W is below
-// MdbcThreshold keeps the particle's density. The boundary velocity stays zero (SlipMode 1):
-// the fluid is held by the boundary's pressure, which now matches the fluid's at the wall.
+// MdbcThreshold keeps the particle's density. The boundary velocity stays what it is, zero or
+// the body's motion (SlipMode 1): the fluid is held by the boundary's pressure, which now
+// matches the fluid's at the wall. A moving body's normals turn with it (MotionSet::move).
 //
 // A.J.C. English, J.M. Dominguez, R. Vacondio, A.J.C. Crespo, P.K. Stansby, S.J. Lind,
 // L. Chiapponi, M. Gomez-Gesteira, "Modified dynamic boundary conditions (mDBC) for

@@ -488,7 +488,8 @@ void Simulation::move_boundaries(double t0, double t1) {
   const std::size_t n = state_.owned;
   motion_.move(MovingRows{std::span<double>(state_.pos.data(), 3 * n), std::span<float>(state_.vel.data(), 3 * n),
                           std::span<const std::uint8_t>(state_.type.data(), n),
-                          std::span<const std::uint16_t>(state_.mk.data(), n)},
+                          std::span<const std::uint16_t>(state_.mk.data(), n),
+                          mdbc_ ? std::span<float>(state_.normal.data(), 3 * n) : std::span<float>()},
                t0, t1);
 }
 

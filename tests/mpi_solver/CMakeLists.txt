@@ -34,6 +34,9 @@ add_test(NAME mpi_solver_ranks_mdbc_2d
 add_test(NAME mpi_solver_ranks_mdbc_3d
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak3d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_mdbc_3d "2 4" 1.0 1)
+add_test(NAME mpi_solver_ranks_mdbc_waves
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
+                 ${mpi_case_dir}/waveflume_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_mdbc_waves "2 3" 1.0 20)
 add_test(NAME mpi_solver_restart_mdbc_2_to_3
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_mdbc 2 3 0.1)
@@ -52,7 +55,7 @@ add_test(NAME mpi_solver_rank_failure
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/failure)
 set_tests_properties(mpi_solver_ranks_2d mpi_solver_ranks_3d mpi_solver_ranks_exclusions mpi_solver_ranks_waves mpi_solver_ranks_cost mpi_solver_ranks_tcp
                      mpi_solver_ranks_sps mpi_solver_restart_2_to_3 mpi_solver_restart_sps_2_to_3 mpi_solver_rank_failure
-                     mpi_solver_ranks_mdbc_2d mpi_solver_ranks_mdbc_3d mpi_solver_restart_mdbc_2_to_3
+                     mpi_solver_ranks_mdbc_2d mpi_solver_ranks_mdbc_3d mpi_solver_ranks_mdbc_waves mpi_solver_restart_mdbc_2_to_3
                      PROPERTIES LABELS "mpi" TIMEOUT 600 PROCESSORS 2)
 
 add_executable(test_mpi_exchange test_mpi_exchange.cpp)

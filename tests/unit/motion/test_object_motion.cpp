@@ -207,5 +207,28 @@ TEST(ObjectMotion, MoveUpdatesOnlyMovingRowsOfMovingMks) {
   EXPECT_EQ(vel[6], 0.5f);
 }
 
+TEST(ObjectMotion, MoveTurnsTheNormalsOfMovingRowsWithTheBody) {
+  // mDBC: a rotating body's normals turn with it (a flap's normal stays perpendicular to its
+  // face); a translating body's stay as they are; other rows' are not touched.
+  const MotionSet m = motion_of(R"(<objreal ref="1"><begin mov="1" start="0"/>
+      <mvrot id="1" duration="5"><vel ang="90"/><axisp1 x="0" y="-1" z="0"/><axisp2 x="0" y="1" z="0"/></mvrot></objreal>
+      <objreal ref="2"><begin mov="1" start="0"/><mvrect id="1" duration="5"><vel x="2" y="0" z="0"/></mvrect></objreal>)");
+  std::vector<double> pos = {0, 0, 1, 1, 0, 0, 0, 0, 1};
+  std::vector<float> vel(9, 0.0f);
+  std::vector<float> normal = {0.02f, 0.0f, 0.0f, 0.0f, 0.0f, 0.03f, 0.02f, 0.0f, 0.0f};
+  const std::vector<std::uint8_t> type = {1, 1, 0};
+  const std::vector<std::uint16_t> mk = {11, 12, 11};
+  m.move({pos, vel, type, mk, normal}, 0.0, 1.0);  // 90 degrees about +y (y from -1 to 1)
+  // The body's displacement turns (x, z) = (0, 1) into (1, 0); the normal (0.02, 0) the same way.
+  const RigidTransform d = m.displacement(1, 0.0, 1.0);
+  const Vec3 expected = d.rotate({0.02, 0, 0});
+  EXPECT_NEAR(normal[0], expected.x, 1e-8);
+  EXPECT_NEAR(normal[2], expected.z, 1e-8);
+  EXPECT_NEAR(std::hypot(normal[0], normal[2]), 0.02, 1e-8);
+  EXPECT_GT(std::abs(normal[2]), 0.019);  // it did turn by about 90 degrees
+  EXPECT_EQ(normal[5], 0.03f);           // translation only
+  EXPECT_EQ(normal[6], 0.02f);           // a fixed row
+}
+
 }  // namespace
 }  // namespace sph::solver
