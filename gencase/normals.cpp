@@ -109,7 +109,7 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
     a.normal[3 * r + 2] = static_cast<float>(2.0 * to.z);
   }
   // Wall thickness behind the fluid-facing layer, along its normal.
-  report.layers_needed = std::max(1, static_cast<int>(std::ceil(reach / dp - 1.0 - 1e-9)));
+  report.layers_needed = std::max(1, static_cast<int>(std::ceil(reach / dp - 1.5 - 1e-9)));
   std::uint64_t thin = 0;
 #pragma omp parallel for schedule(static) reduction(+ : thin)
   for (std::int64_t r = 0; r < static_cast<std::int64_t>(rows); ++r) {

@@ -18,7 +18,9 @@ struct NormalsReport {
   std::uint64_t without = 0;       ///< boundary particles beyond reach of any wet node
   std::uint64_t moving = 0;        ///< moving boundary particles among them
   /// Boundary layers a flat wall needs so that the support of a fluid particle dp/2 off its
-  /// surface holds boundary particles all the way: ceil(2h/dp - 1).
+  /// surface holds boundary particles to within dp/2 of its edge, ceil(2h/dp - 3/2) (a layer
+  /// further out lies where the kernel is under 1 % of its centre value): 2 in 2D and 3D at
+  /// coefh 1, 3 in 2D at coefh 1.5.
   int layers_needed = 0;
   /// Particles of a wall's fluid-facing layer (normal dp along an axis) with fewer boundary
   /// nodes than layers_needed behind them: walls the fluid can be pushed through under mDBC,
