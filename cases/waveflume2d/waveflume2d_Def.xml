@@ -110,6 +110,7 @@
             <parameter key="DensityDT" value="2" />
             <parameter key="DensityDTvalue" value="0.1" />
             <parameter key="TimeMax" value="8" />
+            <parameter key="Boundary" value="2" comment="mDBC: the water stays against the piston and the bed (docs/WAVES.md: at dp 0.02 the regular waves lose 7-9 % under DBC, under 1.5 % with mDBC)" />
             <parameter key="TimeOut" value="0.05" />
             <simulationdomain>
                 <posmin x="default - 0.2" y="default" z="default" />

@@ -70,9 +70,9 @@ add_test(NAME solver_gauges_vs_measuretool
 set_tests_properties(solver_gauges_vs_measuretool PROPERTIES LABELS "integration" TIMEOUT 300)
 # The wave flume end to end at its coarse resolution (4 particles per wave height): the paddle's
 # period must arrive at the gauge 1 m away (within 2 %: the period is set by the paddle; 100
-# gauge samples per period), the height within 10 % (the case's laminar viscosity and coefh 1.5
-# leave 4.5 % lost by x = 1 m at this resolution over these two waves, docs/WAVES.md; the flap's
-# transfer function in place of the piston's would make waves 43 % lower at this kd).
+# gauge samples per period), the height within 10 % (with the case's mDBC the waves arrive within
+# 1.5 % at this resolution, 4.5-7.5 % low under DBC, docs/WAVES.md; the flap's transfer function
+# in place of the piston's would make waves 43 % lower at this kd).
 add_test(NAME waveflume2d_coarse
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/validation/waveflume.py
                  --gencase $<TARGET_FILE:gencase> --solver $<TARGET_FILE:solver>
