@@ -44,6 +44,18 @@ struct GhostSums {
     }
   }
 
+  /// The fluid particle at x_j with density rho_j, when it lies within the support of the
+  /// ghost node at xg.
+  template <class Kernel>
+  void add_if_within(const Kernel& kernel, double support2, const double xg[3], const double* xj, float rho_j,
+                     double mass) {
+    const double d[3] = {xg[0] - xj[0], Dim == 3 ? xg[1] - xj[1] : 0.0, xg[2] - xj[2]};
+    const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (!(r2 < support2)) return;
+    const double r = std::sqrt(r2);
+    add(d, kernel.w(r), kernel.grad_factor(r), mass / rho_j, mass);
+  }
+
   /// Solves A u = b by Gaussian elimination with partial pivoting; returns det A (0 when
   /// singular, u untouched then).
   double solve(double u[N]) const {
@@ -104,13 +116,7 @@ double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const dou
                           std::span<const double> xj, std::span<const float> rhoj, float current, int* how) {
   GhostSums<Dim> g;
   const double support2 = kernel.support() * kernel.support();
-  for (std::size_t j = 0; j < rhoj.size(); ++j) {
-    const double d[3] = {xg[0] - xj[3 * j], Dim == 3 ? xg[1] - xj[3 * j + 1] : 0.0, xg[2] - xj[3 * j + 2]};
-    const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-    if (!(r2 < support2)) continue;
-    const double r = std::sqrt(r2);
-    g.add(d, kernel.w(r), kernel.grad_factor(r), s.mass_fluid / rhoj[j], s.mass_fluid);
-  }
+  for (std::size_t j = 0; j < rhoj.size(); ++j) g.add_if_within(kernel, support2, xg, &xj[3 * j], rhoj[j], s.mass_fluid);
   const double back[3] = {xb[0] - xg[0], xb[1] - xg[1], xb[2] - xg[2]};
   return g.density(s, back, current, how);
 }
@@ -157,12 +163,7 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
       if (fluid_before[hi] == fluid_before[lo]) return;
       for (std::uint32_t q = lo; q < hi; ++q) {
         const std::uint32_t j = row_of ? row_of[q] : q;
-        if (type[j] != fluid) continue;
-        const double d[3] = {xg[0] - pos[3 * j], Dim == 3 ? xg[1] - pos[3 * j + 1] : 0.0, xg[2] - pos[3 * j + 2]};
-        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (!(r2 < support2)) continue;
-        const double rr = std::sqrt(r2);
-        g.add(d, kernel.w(rr), kernel.grad_factor(rr), s.mass_fluid / rho[j], s.mass_fluid);
+        if (type[j] == fluid) g.add_if_within(kernel, support2, xg, pos + 3 * j, rho[j], s.mass_fluid);
       }
     });
     const double back[3] = {-double(nb[0]), -double(nb[1]), -double(nb[2])};

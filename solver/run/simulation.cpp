@@ -342,15 +342,11 @@ void Simulation::correct_boundaries() {
   // Interior rows see owned particles only: the owned list, whose sorted positions are the
   // state's rows. Border rows see the halo too: the merged list.
   if (ranks_ == 1) {
-    mdbc_count_ = mdbc_correct(state_, cells_, {}, {}, mdbc_settings_, scratch_);
+    mdbc_correct(state_, cells_, {}, {}, mdbc_settings_, scratch_);
     return;
   }
-  mdbc_count_ = mdbc_correct(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_, scratch_);
-  const MdbcCount b = mdbc_correct(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_, scratch_);
-  mdbc_count_.first_order += b.first_order;
-  mdbc_count_.zeroth_order += b.zeroth_order;
-  mdbc_count_.dry += b.dry;
-  mdbc_count_.kept += b.kept;
+  mdbc_correct(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_, scratch_);
+  mdbc_correct(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_, scratch_);
 }
 
 void Simulation::pass(bool first) {

@@ -116,7 +116,6 @@ class Simulation {
   void move_boundaries(double t0, double t1);
   bool mdbc_ = false;             ///< Boundary 2
   MdbcSettings mdbc_settings_;
-  MdbcCount mdbc_count_;          ///< the last correction's
   CellList cells_;                ///< owned rows (the state is sorted by it)
   CellList merged_;               ///< owned and halo rows, for border particles
   std::vector<std::uint32_t> row_of_sorted_, border_targets_, merged_rows_;

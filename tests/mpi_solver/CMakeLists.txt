@@ -3,59 +3,44 @@
 set(mpi_case_dir ${CMAKE_CURRENT_SOURCE_DIR}/cases)
 set(mpi_tools ${MPIEXEC_EXECUTABLE} $<TARGET_FILE:gencase> $<TARGET_FILE:solver>)
 
-add_test(NAME mpi_solver_ranks_2d
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_2d "2 3 4" 1.01 5)
-add_test(NAME mpi_solver_ranks_3d
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak3d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_3d "2 3 4" 1.0 1)
+# Same parts for each rank count in COUNTS as for one rank (solver_ranks.sh), and a restart at
+# another rank count (solver_restart_ranks.sh); each joins the list the properties below go to.
+set(mpi_solver_tests)
+function(mpi_ranks_test name def work counts tolerance interval)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools} ${mpi_case_dir}/${def}
+                                ${CMAKE_CURRENT_BINARY_DIR}/${work} "${counts}" ${tolerance} ${interval} ${ARGN})
+  set(mpi_solver_tests ${mpi_solver_tests} ${name} PARENT_SCOPE)
+endfunction()
+function(mpi_restart_test name def work from to tmax)
+  add_test(NAME ${name} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
+                                ${mpi_case_dir}/${def} ${CMAKE_CURRENT_BINARY_DIR}/${work} ${from} ${to} ${tmax})
+  set(mpi_solver_tests ${mpi_solver_tests} ${name} PARENT_SCOPE)
+endfunction()
+
+mpi_ranks_test(mpi_solver_ranks_2d dambreak2d_mpi_Def.xml ranks_2d "2 3 4" 1.01 5)
+mpi_ranks_test(mpi_solver_ranks_3d dambreak3d_mpi_Def.xml ranks_3d "2 3 4" 1.0 1)
 # Particles excluded on every rank: the excluded table too must be the same.
-add_test(NAME mpi_solver_ranks_exclusions
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_exclusions_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_exclusions "2 3" 1.01 5)
+mpi_ranks_test(mpi_solver_ranks_exclusions dambreak2d_exclusions_Def.xml ranks_exclusions "2 3" 1.01 5)
 # Moving boundaries (a piston wavemaker), damping and gauges across ranks.
-add_test(NAME mpi_solver_ranks_waves
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/waveflume_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_waves "2 4" 1.0 20)
+mpi_ranks_test(mpi_solver_ranks_waves waveflume_mpi_Def.xml ranks_waves "2 4" 1.0 20)
 # Blocks weighed by their measured cost instead of their particle count.
-add_test(NAME mpi_solver_ranks_cost
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak3d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_cost "3" 1.01 5)
+mpi_ranks_test(mpi_solver_ranks_cost dambreak3d_mpi_Def.xml ranks_cost "3" 1.01 5)
 set_tests_properties(mpi_solver_ranks_cost PROPERTIES ENVIRONMENT "SOLVER_OPTIONS=--balance-weight cost")
 # The network path instead of shared memory.
-add_test(NAME mpi_solver_ranks_tcp
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_tcp "3" 1.01 5
-                 --mca btl tcp,self)
+mpi_ranks_test(mpi_solver_ranks_tcp dambreak2d_mpi_Def.xml ranks_tcp "3" 1.01 5 --mca btl tcp,self)
 # mDBC: ghost nodes need the halo before the loop, and the corrected densities go out again.
-add_test(NAME mpi_solver_ranks_mdbc_2d
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_mdbc_2d "2 3" 1.01 5)
-add_test(NAME mpi_solver_ranks_mdbc_3d
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak3d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_mdbc_3d "2 4" 1.0 1)
-add_test(NAME mpi_solver_ranks_mdbc_waves
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/waveflume_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_mdbc_waves "2 3" 1.0 20)
-add_test(NAME mpi_solver_restart_mdbc_2_to_3
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_mdbc_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_mdbc 2 3 0.1)
-add_test(NAME mpi_solver_restart_2_to_3
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart 2 3 0.1)
+mpi_ranks_test(mpi_solver_ranks_mdbc_2d dambreak2d_mdbc_mpi_Def.xml ranks_mdbc_2d "2 3" 1.01 5)
+mpi_ranks_test(mpi_solver_ranks_mdbc_3d dambreak3d_mdbc_mpi_Def.xml ranks_mdbc_3d "2 4" 1.0 1)
+mpi_ranks_test(mpi_solver_ranks_mdbc_waves waveflume_mdbc_mpi_Def.xml ranks_mdbc_waves "2 3" 1.0 20)
+mpi_restart_test(mpi_solver_restart_mdbc_2_to_3 dambreak2d_mdbc_mpi_Def.xml restart_mdbc 2 3 0.1)
+mpi_restart_test(mpi_solver_restart_2_to_3 dambreak2d_mpi_Def.xml restart 2 3 0.1)
 # Laminar + SPS viscosity: the stress is state (halo, migration, checkpoint).
-add_test(NAME mpi_solver_ranks_sps
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_sps_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/ranks_sps "2 3" 1.01 5)
-add_test(NAME mpi_solver_restart_sps_2_to_3
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_restart_ranks.sh ${mpi_tools}
-                 ${mpi_case_dir}/dambreak2d_sps_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/restart_sps 2 3 0.1)
+mpi_ranks_test(mpi_solver_ranks_sps dambreak2d_sps_mpi_Def.xml ranks_sps "2 3" 1.01 5)
+mpi_restart_test(mpi_solver_restart_sps_2_to_3 dambreak2d_sps_mpi_Def.xml restart_sps 2 3 0.1)
 add_test(NAME mpi_solver_rank_failure
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_rank_failure.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/failure)
-set_tests_properties(mpi_solver_ranks_2d mpi_solver_ranks_3d mpi_solver_ranks_exclusions mpi_solver_ranks_waves mpi_solver_ranks_cost mpi_solver_ranks_tcp
-                     mpi_solver_ranks_sps mpi_solver_restart_2_to_3 mpi_solver_restart_sps_2_to_3 mpi_solver_rank_failure
-                     mpi_solver_ranks_mdbc_2d mpi_solver_ranks_mdbc_3d mpi_solver_ranks_mdbc_waves mpi_solver_restart_mdbc_2_to_3
+set_tests_properties(${mpi_solver_tests} mpi_solver_rank_failure
                      PROPERTIES LABELS "mpi" TIMEOUT 600 PROCESSORS 2)
 
 add_executable(test_mpi_exchange test_mpi_exchange.cpp)

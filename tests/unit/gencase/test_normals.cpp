@@ -82,6 +82,25 @@ TEST(Normals, FlatWallsGiveTwiceTheDistanceToTheSurfaceAndCornersPointToTheCorne
   EXPECT_TRUE(read_particle_file(dir + "/dbc/initial.h5").normal.empty());
 }
 
+TEST(Normals, WallsThinnerThanTheKernelSupportAreCounted) {
+  // At coefh 1 in 2D, 2h = 2.83 dp: a fluid particle dp/2 off the surface needs two boundary
+  // layers behind the wall's face (ceil(2h/dp - 3/2)); the three-layer tank has them on every
+  // face the water can reach but the two tips of its outer layers, which stand a spacing above
+  // the next layer at the walls' tops with air beside them; a one-layer tank lacks them all
+  // along, and gencase warns for it.
+  const std::string dir = test::fresh_dir("normals_thin");
+  const auto thick = gencase::generate_case(test::write_text(dir + "/t_Def.xml", tank_2d().str()), dir + "/thick");
+  EXPECT_EQ(thick.normals.layers_needed, 2);
+  EXPECT_EQ(thick.normals.thin_wall, 2u);
+  test::CaseText one = tank_2d();
+  one.mainlist.erase(one.mainlist.find(R"(<layers vdp="0,1,2"/>)"), 21);
+  const auto thin = gencase::generate_case(test::write_text(dir + "/o_Def.xml", one.str()), dir + "/thin");
+  EXPECT_GT(thin.normals.thin_wall, 100u);  // the floor and both walls
+  bool warned = false;
+  for (const std::string& w : thin.warnings) warned = warned || w.find("fewer than 2 boundary layers") != std::string::npos;
+  EXPECT_TRUE(warned);
+}
+
 TEST(Normals, AClosedObstacleFacesOutwardsAndItsInsideIsDry) {
   // A 3D tank with a hollow column (faces drawn, inside cut out): its wall particles face the
   // water around it, and the empty nodes inside it, which no water can reach, are not wet

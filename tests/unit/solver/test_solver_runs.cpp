@@ -34,6 +34,21 @@ void expect_same_particles(const std::string& a, const std::string& b) {
   EXPECT_EQ(pa.rho, pb.rho);
 }
 
+/// Runs `t` on one thread, on two, and on two to 0.04 s then one from the checkpoint to 0.06 s,
+/// in DIR/one, two and split; expects the same bits at 0.06 s. Returns DIR/one's run directory.
+std::string expect_same_bits_for_threads_and_restart(const std::string& dir, const test::CaseText& t) {
+  const std::string one = test::make_run(dir + "/one", t);
+  const std::string two = test::make_run(dir + "/two", t);
+  const std::string split = test::make_run(dir + "/split", t);
+  test::solve(one, 0.06, 0.02, 1);
+  test::solve(two, 0.06, 0.02, 2);
+  test::solve(split, 0.04, 0.02, 2);
+  test::solve(split, 0.06, 0.02, 1, true);
+  expect_same_particles(test::part_path(one, 3), test::part_path(two, 3));
+  expect_same_particles(test::part_path(one, 3), test::part_path(split, 3));
+  return one;
+}
+
 TEST(SolverRuns, SameBitsForOneAndTwoThreads) {
   const std::string dir = test::fresh_dir("solver_threads");
   const auto t = test::column_case(0.02, 0.4, 0.6, kParams);
@@ -80,16 +95,7 @@ TEST(SolverRuns, SpsViscositySameBitsForOneAndTwoThreadsAndAcrossARestart) {
   std::string params = kParams;
   params.replace(params.find(R"("Visco" value="0.05")"), 20, R"("Visco" value="1e-6")");
   params += R"(<parameter key="ViscoTreatment" value="2"/>)";
-  const auto t = test::column_case(0.02, 0.4, 0.6, params);
-  const std::string one = test::make_run(dir + "/one", t);
-  const std::string two = test::make_run(dir + "/two", t);
-  const std::string split = test::make_run(dir + "/split", t);
-  test::solve(one, 0.06, 0.02, 1);
-  test::solve(two, 0.06, 0.02, 2);
-  test::solve(split, 0.04, 0.02, 2);
-  test::solve(split, 0.06, 0.02, 1, true);
-  expect_same_particles(test::part_path(one, 3), test::part_path(two, 3));
-  expect_same_particles(test::part_path(one, 3), test::part_path(split, 3));
+  const std::string one = expect_same_bits_for_threads_and_restart(dir, test::column_case(0.02, 0.4, 0.6, params));
   // The stress term is live: without it (laminar alone) the flow differs.
   std::string laminar_params = params;
   laminar_params.replace(laminar_params.find(R"("ViscoTreatment" value="2")"), 26, R"("ViscoTreatment" value="3")");
@@ -167,16 +173,8 @@ TEST(SolverRuns, MdbcSameBitsForOneAndTwoThreadsAndAcrossARestart) {
   // mDBC: the boundary densities come from the fluid around the ghost nodes at each step's
   // first pass; the normals are state the checkpoint must carry.
   const std::string dir = test::fresh_dir("solver_mdbc");
-  const auto t = test::column_case(0.02, 0.4, 0.6, std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)", "0,1,2");
-  const std::string one = test::make_run(dir + "/one", t);
-  const std::string two = test::make_run(dir + "/two", t);
-  const std::string split = test::make_run(dir + "/split", t);
-  test::solve(one, 0.06, 0.02, 1);
-  test::solve(two, 0.06, 0.02, 2);
-  test::solve(split, 0.04, 0.02, 2);
-  test::solve(split, 0.06, 0.02, 1, true);
-  expect_same_particles(test::part_path(one, 3), test::part_path(two, 3));
-  expect_same_particles(test::part_path(one, 3), test::part_path(split, 3));
+  const std::string one = expect_same_bits_for_threads_and_restart(
+      dir, test::column_case(0.02, 0.4, 0.6, std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)", "0,1,2"));
   // The correction is live: the dynamic boundary condition gives other densities.
   const std::string dbc = test::make_run(dir + "/dbc", test::column_case(0.02, 0.4, 0.6, kParams, "0,1,2"));
   test::solve(dbc, 0.06, 0.02, 1);
