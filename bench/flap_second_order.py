@@ -3,9 +3,10 @@
 waveorder 1 and 2.
 
 Takes cases/waveflume2d/waveflume2d_Def.xml, puts a flap hinged on the bottom in place of its
-piston (same particles, the hinge at the foot of its front face), makes regular waves of height
---height and period --period (defaults 0.05 m, 1.4 s in 0.3 m: kd 0.88, Ursell number 8.6), and
-replaces the gauges by a row of water-level gauges every --spacing metres. Both orders run at
+piston (same particles, from the bed up; the hinge at the foot of its front face), makes
+regular waves of height --height and period --period (defaults 0.05 m, 1.4 s in 0.3 m: kd 0.88,
+Ursell number 8.6), and replaces the gauges by a row of water-level gauges every --spacing
+metres. A run that lost particles (run.json) is not analysed. Both orders run at
 once (one thread each). At each gauge the first and second harmonics of the level over
 [--t0, --t1] (a least-squares fit of mean, cos and sin of omega t and 2 omega t over whole
 periods) give a1 and a2, and
@@ -30,6 +31,7 @@ stroke and the stroke that would leave no free second harmonic, to compare with 
 """
 import argparse
 import csv
+import json
 import math
 import pathlib
 import re
@@ -96,7 +98,7 @@ def lengthen(text, extra):
     return text
 
 
-def flap_case(text, order, height, period, dp, tmax, xs, extra, paddle="flap"):
+def flap_case(text, order, height, period, dp, tmax, xs, extra, paddle="flap", boundary=None):
     text = lengthen(text, extra)
     text = set_parameter(text, "TimeMax", "%g" % tmax)
     if dp is not None:
@@ -111,7 +113,16 @@ def flap_case(text, order, height, period, dp, tmax, xs, extra, paddle="flap"):
     text, n = re.subn(r"<piston>.*?</piston>", element, text, flags=re.S)
     if n != 1:
         raise SystemExit("the case has no single <piston> to replace")
+    if boundary is not None:
+        text = set_parameter(text, "Boundary", {"dbc": "1", "mdbc": "2"}[boundary])
     return set_level_gauges(text, xs), depth
+
+
+def fluid_lost(run):
+    """The particles the run excluded (run.json), by reason: the analysis assumes the water's
+    volume stays what it was."""
+    with open(run / "run.json") as f:
+        return json.load(f).get("excluded", {})
 
 
 def harmonics(t, eta, period):
@@ -218,6 +229,7 @@ def main():
     p.add_argument("--t1", type=float, default=11.2)
     p.add_argument("--paddle", choices=["flap", "piston"], default="flap",
                    help="piston: the case's own piston at waveorder 1 and 2 (Madsen), for comparison")
+    p.add_argument("--boundary", choices=["dbc", "mdbc"], default=None, help="the boundary condition (default: the case's)")
     p.add_argument("--longer", type=float, default=0.0, help="metres added to the flume (water, tank, damping zone)")
     p.add_argument("--reuse", action="store_true", help="analyse runs left in WORK")
     p.add_argument("--order2-run", default=None, help="analyse this run directory as waveorder 2 (with --reuse)")
@@ -228,7 +240,7 @@ def main():
     source = pathlib.Path(a.case).read_text()
     runs, depth = {}, None
     for order in (1, 2):
-        text, depth = flap_case(source, order, a.height, a.period, a.dp, a.tmax, xs, a.longer, a.paddle)
+        text, depth = flap_case(source, order, a.height, a.period, a.dp, a.tmax, xs, a.longer, a.paddle, a.boundary)
         runs[order] = work / f"{a.paddle}_order{order}"
         if not a.reuse:
             case = work / f"{a.paddle}_order{order}_Def.xml"
@@ -240,6 +252,12 @@ def main():
             raise SystemExit("a solver run failed")
     if a.order2_run:
         runs[2] = pathlib.Path(a.order2_run)
+    for order, run in runs.items():
+        lost = fluid_lost(run)
+        if lost:
+            raise SystemExit(f"{run}: the run excluded particles ({', '.join(f'{n} {why}' for why, n in lost.items())}, "
+                             "run.log has each one): water has left the flume, and its harmonics would not be "
+                             "the paddle's; find where it leaves (the particles' last positions) and close the gap")
     omega = 2 * math.pi / a.period
     k = wave_number(omega, depth)
     k2 = wave_number(2 * omega, depth)

@@ -84,6 +84,19 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
           " boundary layers behind them (the kernel support, 2h): mDBC gives a wall the fluid's pressure and no "
           "more, so water can be pushed through a thinner wall; draw the walls thicker (<layers vdp=\"0,1,2\"/> "
           "inside each drawbox) or use Boundary 1");
+    if (r.normals.moving_slot_nodes > 0) {
+      const NormalsReport& w = r.normals;
+      char where[160];
+      std::snprintf(where, sizeof where, "(%.6g, %.6g, %.6g), %d node%s wide", w.slot_at.x, w.slot_at.y, w.slot_at.z,
+                    w.slot_width, w.slot_width == 1 ? "" : "s");
+      r.warnings.push_back(
+          "mDBC: " + std::to_string(w.moving_slot_nodes) + " lattice nodes open to the fluid lie in slots narrower "
+          "than the kernel support (2h) between the moving mkbound " + std::to_string(w.slot_mkbound[0]) +
+          " and mkbound " + std::to_string(w.slot_mkbound[1]) + ", the first at " + where +
+          ": under mDBC the moving body pumps water through such a slot (to behind a paddle); draw the body to "
+          "meet the other boundary (a paddle from the bed up, the bed drawn after it so that it keeps its top "
+          "row) or leave a clearance of 2h or more");
+    }
   }
   r.particle_bytes = particles.arrays.size() * (8 + 1 + 2 + 24 + 12 + 4 + (r.mdbc ? 12 : 0));
   grid.release();  // the node codes are not needed for writing

@@ -6,6 +6,78 @@
 #include <vector>
 
 namespace sph::gencase {
+namespace {
+
+/// The slots of NormalsReport::moving_slot_nodes: along each axis, a run of wet nodes closed on
+/// both sides by boundary nodes of different mk, at least one moving, narrower than `reach`.
+void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector<std::uint8_t>& wet, double reach,
+                       NormalsReport& report) {
+  const auto n = grid.size();
+  const bool three = grid.dim() == 3;
+  const auto last_fluid = static_cast<NodeCode>(c.mkfluid_count);
+  const int widest = static_cast<int>(std::ceil(reach / grid.dp() - 1e-9)) - 1;  // width * dp < reach
+  if (widest < 1) return;
+  auto mkbound = [&](NodeCode code) { return static_cast<int>(code) - c.mkfluid_count - 1; };
+  auto boundary = [&](NodeCode code) { return code != kEmptyNode && code > last_fluid; };
+  const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
+  std::uint64_t count = 0, first = none;
+  int first_width = 0, first_mk[2] = {0, 0};
+  const std::int64_t nx = n[0], ny = n[1], nz = n[2];
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::int64_t k = 0; k < nz; ++k)
+    for (std::int64_t j = 0; j < ny; ++j)
+      for (std::int64_t i = 0; i < nx; ++i) {
+        const std::uint64_t q = grid.index(i, j, k);
+        if (!wet[q]) continue;
+        const std::int64_t at[3] = {i, j, k};
+        for (int axis = 0; axis < 3; ++axis) {
+          if (axis == 1 && !three) continue;
+          // The ends of the run of wet nodes through q along the axis, at most `widest` long.
+          NodeCode end_code[2] = {kEmptyNode, kEmptyNode};
+          int width = 1;
+          for (int side = 0; side < 2 && width <= widest; ++side) {
+            const std::int64_t dir = side == 0 ? -1 : 1;
+            std::int64_t idx[3] = {at[0], at[1], at[2]};
+            for (;;) {
+              idx[axis] += dir;
+              if (idx[axis] < 0 || idx[axis] >= n[axis]) break;
+              const std::uint64_t r = grid.index(idx[0], idx[1], idx[2]);
+              if (!wet[r]) {
+                end_code[side] = grid.at(r);
+                break;
+              }
+              if (++width > widest) break;
+            }
+          }
+          if (width > widest || !boundary(end_code[0]) || !boundary(end_code[1]) || end_code[0] == end_code[1])
+            continue;
+          const bool moving0 = c.is_moving_bound(mkbound(end_code[0]));
+          const bool moving1 = c.is_moving_bound(mkbound(end_code[1]));
+          if (!moving0 && !moving1) continue;
+          ++count;
+#pragma omp critical(moving_slot_first)
+          if (q < first) {
+            first = q;
+            first_width = width;
+            first_mk[0] = mkbound(end_code[moving0 ? 0 : 1]);
+            first_mk[1] = mkbound(end_code[moving0 ? 1 : 0]);
+          }
+          break;  // a node counts once
+        }
+      }
+  report.moving_slot_nodes = count;
+  if (first != none) {
+    const auto i = static_cast<std::int64_t>(first % static_cast<std::uint64_t>(nx));
+    const auto j = static_cast<std::int64_t>((first / static_cast<std::uint64_t>(nx)) % static_cast<std::uint64_t>(ny));
+    const auto k = static_cast<std::int64_t>(first / static_cast<std::uint64_t>(nx * ny));
+    report.slot_at = grid.position(i, j, k);
+    report.slot_width = first_width;
+    report.slot_mkbound[0] = first_mk[0];
+    report.slot_mkbound[1] = first_mk[1];
+  }
+}
+
+}  // namespace
 
 NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid, const CaseDef& c,
                                        const std::array<Vec3, 2>& domain, double reach) {
@@ -55,6 +127,7 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
   }
   report.wet_nodes = queue.size();
   std::vector<std::uint64_t>().swap(queue);
+  find_moving_slots(grid, c, wet, reach, report);
 
   // Nearest point of the wet cubes to each fixed boundary particle, within reach.
   ParticleArrays& a = p.arrays;

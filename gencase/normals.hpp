@@ -26,6 +26,15 @@ struct NormalsReport {
   /// nodes than layers_needed behind them: walls the fluid can be pushed through under mDBC,
   /// which gives the wall the fluid's pressure and no more.
   std::uint64_t thin_wall = 0;
+  /// Wet lattice nodes in a slot narrower than the kernel support (2h) between a moving
+  /// boundary and another boundary of a different mk, along an axis (a paddle's foot drawn
+  /// above the bed, a gate short of its sill): the moving body pumps water through it under
+  /// mDBC. The first such node (lowest lattice index), the slot's width in nodes and the two
+  /// mkbounds (the moving one first) are kept for the message.
+  std::uint64_t moving_slot_nodes = 0;
+  Vec3 slot_at{};
+  int slot_width = 0;
+  int slot_mkbound[2] = {0, 0};
 };
 
 /// Fills p.arrays.normal (3 floats per particle) from the drawn lattice.
@@ -45,7 +54,8 @@ struct NormalsReport {
 /// corner of the wet region, at a convex one away from the solid's corner. Moving boundaries
 /// get normals as drawn (at t = 0); the solver turns them with the motion. A layer as near the
 /// wet region on two opposite sides (the middle of a thin plate wet on both) gets a zero
-/// normal: it keeps the dynamic boundary condition.
+/// normal: it keeps the dynamic boundary condition. Slots next to moving boundaries are counted
+/// (NormalsReport::moving_slot_nodes).
 NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid, const CaseDef& c,
                                        const std::array<Vec3, 2>& domain, double reach);
 

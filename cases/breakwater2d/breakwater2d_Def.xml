@@ -34,6 +34,12 @@
                         <point x="0.02" y="-1" z="0" />
                         <size x="4.4" y="2" z="0.3" />
                     </drawbox>
+                    <setmkbound mk="10" comment="the piston: three layers, moving. Drawn before the bed from z = 0: the bed takes its top row back, so the piston stands on the row above it at any dp (a slot under its foot lets mDBC water through; a foot in the bed's top row leaves a hole in the bed where it retreats)" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-0.04" y="-1" z="0" />
+                        <size x="0.04" y="2" z="0.6" />
+                    </drawbox>
                     <setmkbound mk="0" comment="the flume: bed and far wall, three layers" />
                     <drawbox>
                         <boxfill>bottom | right</boxfill>
@@ -54,12 +60,6 @@
                         <boxfill>solid</boxfill>
                         <point x="4" y="-1" z="0" />
                         <size x="0.44" y="2" z="0.5" />
-                    </drawbox>
-                    <setmkbound mk="10" comment="the piston: three layers, moving" />
-                    <drawbox>
-                        <boxfill>solid</boxfill>
-                        <point x="-0.04" y="-1" z="0.02" />
-                        <size x="0.04" y="2" z="0.58" />
                     </drawbox>
                 </mainlist>
             </commands>

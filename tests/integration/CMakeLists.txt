@@ -82,6 +82,15 @@ add_test(NAME waveflume2d_coarse
                  --h-tol 0.10 --t-tol 0.02 --kr-gauges none)
 set_tests_properties(waveflume2d_coarse PROPERTIES LABELS "integration" TIMEOUT 900
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+# The water stays in front of the wave flume's paddle under mDBC, piston and flap, at dp 0.015
+# (a dp whose lattice leaves a node row under a paddle foot drawn 0.02 m above the bed): with
+# such a slot the flap pumped water behind itself within 0.4 s and the piston within 0.8 s.
+add_test(NAME waveflume2d_paddle_seal
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paddle_seal.py
+                 --gencase $<TARGET_FILE:gencase> --solver $<TARGET_FILE:solver>
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/paddle_seal --dp 0.015 --tmax 1.0 --threads 2)
+set_tests_properties(waveflume2d_paddle_seal PROPERTIES LABELS "integration" TIMEOUT 900
+                     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 # A time step that collapses to DtMin is announced in run.log when it happens.
 add_test(NAME solver_dtmin_warning
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_dtmin_warning.sh $<TARGET_FILE:gencase> $<TARGET_FILE:solver>

@@ -33,18 +33,18 @@
                         <point x="0.02" y="-1" z="0" />
                         <size x="6.48" y="2" z="0.3" />
                     </drawbox>
+                    <setmkbound mk="10" comment="the piston: three layers, moving. Drawn before the bed from z = 0: the bed takes its top row back, so the piston stands on the row above it at any dp (a slot under its foot lets mDBC water through; a foot in the bed's top row leaves a hole in the bed where it retreats)" />
+                    <drawbox>
+                        <boxfill>solid</boxfill>
+                        <point x="-0.04" y="-1" z="0" />
+                        <size x="0.04" y="2" z="0.6" />
+                    </drawbox>
                     <setmkbound mk="0" />
                     <drawbox>
                         <boxfill>bottom | right</boxfill>
                         <layers vdp="0,1,2" />
                         <point x="-0.3" y="-1" z="0" />
                         <size x="6.8" y="2" z="0.6" />
-                    </drawbox>
-                    <setmkbound mk="10" comment="the piston: three layers, moving" />
-                    <drawbox>
-                        <boxfill>solid</boxfill>
-                        <point x="-0.04" y="-1" z="0.02" />
-                        <size x="0.04" y="2" z="0.58" />
                     </drawbox>
                 </mainlist>
             </commands>

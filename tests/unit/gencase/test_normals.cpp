@@ -101,6 +101,56 @@ TEST(Normals, WallsThinnerThanTheKernelSupportAreCounted) {
   EXPECT_TRUE(warned);
 }
 
+/// A 2D flume at dp 0.01 (nodes on multiples of dp): water 0.3 deep from x = 0.02, a bed of three
+/// layers from x = -0.3, and a piston (mkbound 10, moving) five nodes thick at x = -0.04 ... 0,
+/// drawn after the bed from z = `foot`, or before it from z = 0 (`before_bed`).
+test::CaseText flume_2d(const char* foot, bool before_bed) {
+  test::CaseText t;
+  t.dp = "0.01";
+  t.pointmin = R"(x="-0.5" y="0" z="-0.5")";
+  t.pointmax = R"(x="1.5" y="0" z="1")";
+  const std::string water =
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0.02" y="-1" z="0"/><size x="0.98" y="2" z="0.3"/></drawbox>)";
+  const std::string bed =
+      R"(<setmkbound mk="0"/><drawbox><boxfill>bottom | right</boxfill><layers vdp="0,1,2"/><point x="-0.3" y="-1" z="0"/><size x="1.3" y="2" z="0.6"/></drawbox>)";
+  const std::string piston = std::string(R"(<setmkbound mk="10"/><drawbox><boxfill>solid</boxfill><point x="-0.04" y="-1" z=")") +
+                             foot + R"("/><size x="0.04" y="2" z="0.58"/></drawbox>)";
+  t.mainlist = before_bed ? water + piston + bed : water + bed + piston;
+  t.casedef_extra = R"(<motion><objreal ref="10"><begin mov="1" start="0"/><mvrect id="1" duration="1"><vel x="0.1" y="0" z="0"/></mvrect></objreal></motion>)";
+  t.parameters += kMdbc;
+  return t;
+}
+
+TEST(Normals, ASlotBetweenAMovingBodyAndTheBedIsFound) {
+  // A piston drawn 0.02 m above the bed (its foot at z = 0.02, the bed's top row at 0) leaves
+  // the row z = 0.01 open to the water under it: one node wide, between mkbound 10 (moving) and
+  // mkbound 0, the first node at the piston's back x = -0.04: the five nodes under it, nowhere else.
+  // The same piston drawn before the bed from z = 0 stands on the bed's top row with no slot.
+  const std::string dir = test::fresh_dir("normals_slot");
+  const auto slot = gencase::generate_case(test::write_text(dir + "/s_Def.xml", flume_2d("0.02", false).str()), dir + "/slot");
+  EXPECT_EQ(slot.normals.moving_slot_nodes, 5u);
+  EXPECT_EQ(slot.normals.slot_width, 1);
+  EXPECT_EQ(slot.normals.slot_mkbound[0], 10);
+  EXPECT_EQ(slot.normals.slot_mkbound[1], 0);
+  EXPECT_NEAR(slot.normals.slot_at.x, -0.04, 1e-9);
+  EXPECT_NEAR(slot.normals.slot_at.z, 0.01, 1e-9);
+  bool warned = false;
+  for (const std::string& w : slot.warnings)
+    warned = warned || (w.find("slots narrower than the kernel support") != std::string::npos &&
+                        w.find("moving mkbound 10 and mkbound 0") != std::string::npos &&
+                        w.find("(-0.04, 0, 0.01), 1 node wide") != std::string::npos);
+  EXPECT_TRUE(warned);
+  // Three rows open under a foot at z = 0.04: still narrower than 2h (4.24 dp at coefh 1.5).
+  test::CaseText high = flume_2d("0.04", false);
+  high.constants.replace(high.constants.find(R"(<coefh value="1.0"/>)"), 20, R"(<coefh value="1.5"/>)");
+  const auto wide = gencase::generate_case(test::write_text(dir + "/w_Def.xml", high.str()), dir + "/wide");
+  EXPECT_EQ(wide.normals.slot_width, 3);
+  EXPECT_EQ(wide.normals.moving_slot_nodes, 15u);
+  const auto sealed = gencase::generate_case(test::write_text(dir + "/b_Def.xml", flume_2d("0", true).str()), dir + "/sealed");
+  EXPECT_EQ(sealed.normals.moving_slot_nodes, 0u);
+  for (const std::string& w : sealed.warnings) EXPECT_EQ(w.find("slots narrower"), std::string::npos) << w;
+}
+
 TEST(Normals, AClosedObstacleFacesOutwardsAndItsInsideIsDry) {
   // A 3D tank with a hollow column (faces drawn, inside cut out): its wall particles face the
   // water around it, and the empty nodes inside it, which no water can reach, are not wet
