@@ -6,10 +6,10 @@ Takes cases/waveflume2d/waveflume2d_Def.xml, puts a flap hinged on the bottom in
 piston (same particles, from the bed up; the hinge at the foot of its front face), makes
 regular waves of height --height and period --period (defaults 0.05 m, 1.4 s in 0.3 m: kd 0.88,
 Ursell number 8.6), and replaces the gauges by a row of water-level gauges every --spacing
-metres. A run that lost particles (run.json) is not analysed. Both orders run at
-once (one thread each). At each gauge the first and second harmonics of the level over
-[--t0, --t1] (a least-squares fit of mean, cos and sin of omega t and 2 omega t over whole
-periods) give a1 and a2, and
+metres. A run that lost particles (run.json) is not analysed unless --max-lost allows it. Both
+orders run at once (one thread each). At each gauge the first and second harmonics of the
+level over [--t0, --t1] (a least-squares fit of mean, cos and sin of omega t and 2 omega t over
+whole periods) give a1 and a2, and
 
     r = a2 / (B a1^2),   B = k cosh(kd) (2 + cosh 2kd) / (4 sinh^3 kd)
 
@@ -232,6 +232,8 @@ def main():
     p.add_argument("--boundary", choices=["dbc", "mdbc"], default=None, help="the boundary condition (default: the case's)")
     p.add_argument("--longer", type=float, default=0.0, help="metres added to the flume (water, tank, damping zone)")
     p.add_argument("--reuse", action="store_true", help="analyse runs left in WORK")
+    p.add_argument("--max-lost", type=float, default=0.0,
+                   help="fraction of the fluid particles a run may have excluded and still be analysed (default 0)")
     p.add_argument("--order2-run", default=None, help="analyse this run directory as waveorder 2 (with --reuse)")
     a = p.parse_args()
     xs = [a.xmin + a.spacing * k for k in range(int(math.floor((a.xmax - a.xmin) / a.spacing + 1e-9)) + 1)]
@@ -255,9 +257,15 @@ def main():
     for order, run in runs.items():
         lost = fluid_lost(run)
         if lost:
-            raise SystemExit(f"{run}: the run excluded particles ({', '.join(f'{n} {why}' for why, n in lost.items())}, "
-                             "run.log has each one): water has left the flume, and its harmonics would not be "
-                             "the paddle's; find where it leaves (the particles' last positions) and close the gap")
+            with open(run / "run.json") as f:
+                fluid = json.load(f)["fluid_particles"]
+            fraction = sum(lost.values()) / fluid
+            what = f"{', '.join(f'{n} {why}' for why, n in lost.items())}, {fraction:.2%} of the fluid; run.log has each one"
+            if fraction > a.max_lost:
+                raise SystemExit(f"{run}: the run excluded particles ({what}): water has left the flume, and its "
+                                 "harmonics would not be the paddle's alone; find where it leaves (the particles' last "
+                                 "positions) and close the gap, or allow the loss with --max-lost")
+            print(f"{run}: the run excluded particles ({what}); analysed all the same (--max-lost {a.max_lost:g})")
     omega = 2 * math.pi / a.period
     k = wave_number(omega, depth)
     k2 = wave_number(2 * omega, depth)
