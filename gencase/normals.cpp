@@ -16,7 +16,7 @@ void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector
   const bool three = grid.dim() == 3;
   const auto last_fluid = static_cast<NodeCode>(c.mkfluid_count);
   const int widest = static_cast<int>(std::ceil(reach / grid.dp() - 1e-9)) - 1;  // width * dp < reach
-  if (widest < 1) return;
+  if (widest < 1 || c.motions.empty()) return;
   auto mkbound = [&](NodeCode code) { return static_cast<int>(code) - c.mkfluid_count - 1; };
   auto boundary = [&](NodeCode code) { return code != kEmptyNode && code > last_fluid; };
   const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
