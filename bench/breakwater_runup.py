@@ -17,7 +17,6 @@ A run that excluded fluid particles (run.json) is not analysed unless --max-lost
 """
 import argparse
 import csv
-import json
 import math
 import pathlib
 import re
@@ -28,21 +27,21 @@ import numpy as np
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
-from runs import set_dp, set_parameter  # noqa: E402
+from runs import RunError, set_dp, set_parameter, water_lost  # noqa: E402
 from waveflume import read_level  # noqa: E402
 
 TOE_X, SLOPE, CREST_Z, LOW_Z = 3.0, 0.5, 0.5, 0.1  # the face z = SLOPE (x - TOE_X), up to the crest
+NORMAL_X, NORMAL_Z = -math.sin(math.atan(SLOPE)), math.cos(math.atan(SLOPE))  # the face's outward normal
 
 
 def runup_lines(offsets):
     """<swl> gauges parallel to the face, `offset` metres off it along its outward normal."""
-    angle = math.atan(SLOPE)
-    nx, nz = -math.sin(angle), math.cos(angle)
+    x0, x1 = TOE_X + LOW_Z / SLOPE, TOE_X + CREST_Z / SLOPE
     out = []
     for d in offsets:
-        x0, x1 = TOE_X + LOW_Z / SLOPE, TOE_X + CREST_Z / SLOPE
-        out.append(f'<swl name="runup_{d * 1000:g}mm"><point0 x="{x0 + d * nx:.6f}" y="0" z="{LOW_Z + d * nz:.6f}" />'
-                   f'<point2 x="{x1 + d * nx:.6f}" y="0" z="{CREST_Z + d * nz:.6f}" /><pointdp coefdp="0.25" /></swl>')
+        out.append(f'<swl name="runup_{d * 1000:g}mm"><point0 x="{x0 + d * NORMAL_X:.6f}" y="0" '
+                   f'z="{LOW_Z + d * NORMAL_Z:.6f}" /><point2 x="{x1 + d * NORMAL_X:.6f}" y="0" '
+                   f'z="{CREST_Z + d * NORMAL_Z:.6f}" /><pointdp coefdp="0.25" /></swl>')
     return "\n".join(out)
 
 
@@ -88,12 +87,12 @@ def main():
         case.write_text(text)
         subprocess.run([a.gencase, "-q", str(case), str(run)], check=True)
         subprocess.run([a.solver, "-q", "--threads", str(a.threads), str(run)], check=True)
-    info = json.loads((run / "run.json").read_text())
-    lost = sum(info.get("excluded", {}).values())
-    if lost > a.max_lost * info["fluid_particles"]:
-        raise SystemExit(f"{run}: the run excluded {lost} of its {info['fluid_particles']} fluid particles "
-                         f"({info['excluded']}; run.log has each one): the flume lost water, and its run-up would "
-                         "not be the waves'; find where it leaves, or allow the loss with --max-lost")
+    try:
+        lost = water_lost(run, a.max_lost)
+    except RunError as e:
+        raise SystemExit(str(e))
+    if lost:
+        print(f"{lost}; analysed all the same (--max-lost {a.max_lost:g})")
     rows = [("gauge", "offset_m", "rest_m", "mean_highest_m", "highest_m", "crest_trough_m")]
     print(f"dp {a.dp:g}, H {height:g} m, T {period:g} s, periods of [{a.t0:g}, {a.t1:g}] s")
     for g in ("level_x1", "level_x2"):
@@ -109,7 +108,7 @@ def main():
         pp = per_period(t, z, a.t0, a.t1, period)
         window = (t >= a.t0) & (t <= a.t1)
         mean_high, high = float(np.mean(pp[:, 0]) - rest), float(z[window].max() - rest)
-        top = CREST_Z + d * math.cos(math.atan(SLOPE))
+        top = CREST_Z + d * NORMAL_Z
         over = " (reaches the crest end: overtopping)" if z[window].max() >= top - 1e-3 else ""
         rows.append((g, f"{d:g}", f"{rest:.4f}", f"{mean_high:.4f}", f"{high:.4f}", ""))
         print(f"{g}: rest {rest:.4f} m; run-up, highest of each period, mean {mean_high:.4f} m = {mean_high / height:.2f} H; "

@@ -31,7 +31,6 @@ stroke and the stroke that would leave no free second harmonic, to compare with 
 """
 import argparse
 import csv
-import json
 import math
 import pathlib
 import re
@@ -42,7 +41,7 @@ import numpy as np
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
-from runs import set_dp, set_level_gauges, set_parameter  # noqa: E402
+from runs import RunError, set_dp, set_level_gauges, set_parameter, water_lost  # noqa: E402
 from waveflume import read_level  # noqa: E402
 
 G = 9.81
@@ -116,13 +115,6 @@ def flap_case(text, order, height, period, dp, tmax, xs, extra, paddle="flap", b
     if boundary is not None:
         text = set_parameter(text, "Boundary", {"dbc": "1", "mdbc": "2"}[boundary])
     return set_level_gauges(text, xs), depth
-
-
-def fluid_lost(run):
-    """The particles the run excluded (run.json), by reason: the analysis assumes the water's
-    volume stays what it was."""
-    with open(run / "run.json") as f:
-        return json.load(f).get("excluded", {})
 
 
 def harmonics(t, eta, period):
@@ -255,17 +247,12 @@ def main():
     if a.order2_run:
         runs[2] = pathlib.Path(a.order2_run)
     for order, run in runs.items():
-        lost = fluid_lost(run)
+        try:
+            lost = water_lost(run, a.max_lost)
+        except RunError as e:
+            raise SystemExit(str(e))
         if lost:
-            with open(run / "run.json") as f:
-                fluid = json.load(f)["fluid_particles"]
-            fraction = sum(lost.values()) / fluid
-            what = f"{', '.join(f'{n} {why}' for why, n in lost.items())}, {fraction:.2%} of the fluid; run.log has each one"
-            if fraction > a.max_lost:
-                raise SystemExit(f"{run}: the run excluded particles ({what}): water has left the flume, and its "
-                                 "harmonics would not be the paddle's alone; find where it leaves (the particles' last "
-                                 "positions) and close the gap, or allow the loss with --max-lost")
-            print(f"{run}: the run excluded particles ({what}); analysed all the same (--max-lost {a.max_lost:g})")
+            print(f"{lost}; analysed all the same (--max-lost {a.max_lost:g})")
     omega = 2 * math.pi / a.period
     k = wave_number(omega, depth)
     k2 = wave_number(2 * omega, depth)

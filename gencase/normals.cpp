@@ -22,7 +22,29 @@ void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector
   const std::uint64_t none = std::numeric_limits<std::uint64_t>::max();
   std::uint64_t count = 0, first = none;
   int first_width = 0, first_mk[2] = {0, 0};
+  std::int64_t first_at[3] = {0, 0, 0};
   const std::int64_t nx = n[0], ny = n[1], nz = n[2];
+  // The run of wet nodes through (i, j, k) along `axis`: its width in nodes, and the codes of
+  // the nodes that close it on either side (kEmptyNode where it is wider than `widest` or
+  // reaches the lattice's edge).
+  auto run_through = [&](const std::int64_t at[3], int axis, NodeCode ends[2]) {
+    int width = 1;
+    for (int side = 0; side < 2; ++side) {
+      ends[side] = kEmptyNode;
+      std::int64_t idx[3] = {at[0], at[1], at[2]};
+      for (;;) {
+        idx[axis] += side == 0 ? -1 : 1;
+        if (idx[axis] < 0 || idx[axis] >= n[axis]) break;
+        const std::uint64_t r = grid.index(idx[0], idx[1], idx[2]);
+        if (!wet[r]) {
+          ends[side] = grid.at(r);
+          break;
+        }
+        if (++width > widest) return width;
+      }
+    }
+    return width;
+  };
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::int64_t k = 0; k < nz; ++k)
     for (std::int64_t j = 0; j < ny; ++j)
@@ -32,45 +54,26 @@ void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector
         const std::int64_t at[3] = {i, j, k};
         for (int axis = 0; axis < 3; ++axis) {
           if (axis == 1 && !three) continue;
-          // The ends of the run of wet nodes through q along the axis, at most `widest` long.
-          NodeCode end_code[2] = {kEmptyNode, kEmptyNode};
-          int width = 1;
-          for (int side = 0; side < 2 && width <= widest; ++side) {
-            const std::int64_t dir = side == 0 ? -1 : 1;
-            std::int64_t idx[3] = {at[0], at[1], at[2]};
-            for (;;) {
-              idx[axis] += dir;
-              if (idx[axis] < 0 || idx[axis] >= n[axis]) break;
-              const std::uint64_t r = grid.index(idx[0], idx[1], idx[2]);
-              if (!wet[r]) {
-                end_code[side] = grid.at(r);
-                break;
-              }
-              if (++width > widest) break;
-            }
-          }
-          if (width > widest || !boundary(end_code[0]) || !boundary(end_code[1]) || end_code[0] == end_code[1])
-            continue;
-          const bool moving0 = c.is_moving_bound(mkbound(end_code[0]));
-          const bool moving1 = c.is_moving_bound(mkbound(end_code[1]));
-          if (!moving0 && !moving1) continue;
+          NodeCode ends[2];
+          const int width = run_through(at, axis, ends);
+          if (width > widest || !boundary(ends[0]) || !boundary(ends[1]) || ends[0] == ends[1]) continue;
+          const bool moving0 = c.is_moving_bound(mkbound(ends[0]));
+          if (!moving0 && !c.is_moving_bound(mkbound(ends[1]))) continue;
           ++count;
 #pragma omp critical(moving_slot_first)
           if (q < first) {
             first = q;
+            for (int a = 0; a < 3; ++a) first_at[a] = at[a];
             first_width = width;
-            first_mk[0] = mkbound(end_code[moving0 ? 0 : 1]);
-            first_mk[1] = mkbound(end_code[moving0 ? 1 : 0]);
+            first_mk[0] = mkbound(ends[moving0 ? 0 : 1]);
+            first_mk[1] = mkbound(ends[moving0 ? 1 : 0]);
           }
           break;  // a node counts once
         }
       }
   report.moving_slot_nodes = count;
   if (first != none) {
-    const auto i = static_cast<std::int64_t>(first % static_cast<std::uint64_t>(nx));
-    const auto j = static_cast<std::int64_t>((first / static_cast<std::uint64_t>(nx)) % static_cast<std::uint64_t>(ny));
-    const auto k = static_cast<std::int64_t>(first / static_cast<std::uint64_t>(nx * ny));
-    report.slot_at = grid.position(i, j, k);
+    report.slot_at = grid.position(first_at[0], first_at[1], first_at[2]);
     report.slot_width = first_width;
     report.slot_mkbound[0] = first_mk[0];
     report.slot_mkbound[1] = first_mk[1];

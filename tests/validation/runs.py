@@ -67,3 +67,21 @@ def run_is_current(run_dir: Path, xml_text: bytes, tmax: float, binaries) -> boo
         return False
     made = info_path.stat().st_mtime
     return all(Path(b).stat().st_mtime < made for b in binaries)
+
+
+def water_lost(run_dir: Path, max_lost: float) -> str:
+    """What the finished run in run_dir excluded (run.json), as one line, or '' when nothing.
+    Raises RunError when it is more than max_lost of the fluid particles: an analysis that
+    takes the water's volume as given would no longer measure what it says."""
+    info = json.loads((run_dir / "run.json").read_text())
+    excluded = info.get("excluded", {})
+    if not excluded:
+        return ""
+    fraction = sum(excluded.values()) / info["fluid_particles"]
+    what = (f"{run_dir}: the run excluded {', '.join(f'{n} {why}' for why, n in excluded.items())}, "
+            f"{fraction:.2%} of the fluid (run.log has each one)")
+    if fraction > max_lost:
+        raise RunError(f"{what}: water has left the flume; find where it leaves (the particles' last positions) "
+                       "and close the gap, or allow the loss with --max-lost")
+    return what
+
