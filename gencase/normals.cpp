@@ -132,7 +132,14 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
   std::vector<std::uint64_t>().swap(queue);
   find_moving_slots(grid, c, wet, reach, report);
 
-  // Nearest point of the wet cubes to each fixed boundary particle, within reach.
+  // The nodes a moving boundary stands on at t = 0 are wet to every other boundary: the body
+  // moves off them and the water takes them (the bed under a paddle faces up, not towards the
+  // paddle's front). A code is never wet to its own particles.
+  std::vector<std::uint8_t> moving_code(std::size_t{std::numeric_limits<NodeCode>::max()} + 1, 0);
+  for (int code = c.mkfluid_count + 1; code < static_cast<int>(moving_code.size()); ++code)
+    moving_code[code] = c.is_moving_bound(code - c.mkfluid_count - 1) ? 1 : 0;
+
+  // Nearest point of the wet cubes to each boundary particle, within reach.
   ParticleArrays& a = p.arrays;
   const std::size_t rows = a.size();
   a.normal.assign(3 * rows, 0.0f);
@@ -145,6 +152,7 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
     if (t == ParticleType::kFluid) continue;
     if (t != ParticleType::kFixed) ++moving;
     const Vec3 x{a.pos[3 * r], a.pos[3 * r + 1], a.pos[3 * r + 2]};
+    const NodeCode own = a.mk[r];
     const std::int64_t ci = grid.snap(0, x.x), cj = three ? grid.snap(1, x.y) : 0, ck = grid.snap(2, x.z);
     // The nearest points; several at the same distance (a convex edge or corner, where the
     // faces of the wet region are equally near) add up to the corner's point.
@@ -157,7 +165,9 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
     for (std::int64_t k = std::max<std::int64_t>(ck - span, 0); k <= std::min<std::int64_t>(ck + span, n[2] - 1); ++k)
       for (std::int64_t j = jlo; j <= jhi; ++j)
         for (std::int64_t i = std::max<std::int64_t>(ci - span, 0); i <= std::min<std::int64_t>(ci + span, n[0] - 1); ++i) {
-          if (!wet[grid.index(i, j, k)]) continue;
+          const std::uint64_t node = grid.index(i, j, k);
+          const NodeCode code = grid.at(node);
+          if (!wet[node] && !(moving_code[code] && code != own)) continue;
           const Vec3 w = grid.position(i, j, k);
           const Vec3 q{std::clamp(x.x, w.x - half, w.x + half), three ? std::clamp(x.y, w.y - half, w.y + half) : x.y,
                        std::clamp(x.z, w.z - half, w.z + half)};

@@ -52,7 +52,10 @@ struct NormalsReport {
 /// particle's mirror image through the edge or corner. On a flat wall the particle k layers deep
 /// gets 2 (k + 1/2) dp along the wall's normal; in a concave corner the normal points to the
 /// corner of the wet region, at a convex one away from the solid's corner. Moving boundaries
-/// get normals as drawn (at t = 0); the solver turns them with the motion. A layer as near the
+/// get normals as drawn (at t = 0); the solver turns them with the motion. The nodes a moving
+/// boundary stands on at t = 0 count as wet for the particles of every other mk (the body
+/// moves off them and the water takes its place): the bed under a paddle faces up, like the
+/// rest of the bed, not towards the paddle's front or down through the bed. A layer as near the
 /// wet region on two opposite sides (the middle of a thin plate wet on both) gets a zero
 /// normal: it keeps the dynamic boundary condition. Slots next to moving boundaries are counted
 /// (NormalsReport::moving_slot_nodes).

@@ -151,6 +151,24 @@ TEST(Normals, ASlotBetweenAMovingBodyAndTheBedIsFound) {
   for (const std::string& w : sealed.warnings) EXPECT_EQ(w.find("slots narrower"), std::string::npos) << w;
 }
 
+TEST(Normals, TheBedUnderAMovingBodyFacesTheWaterItWillMeet) {
+  // The sealed piston stands on the bed's top row over x = -0.04 .. 0. The piston moves off
+  // those nodes, so to the bed they are wet: the five bed particles under it face up, as the
+  // rest of the bed does (taking the piston as solid, they would face its front, behind it
+  // or down through the bed, and their ghost nodes would lie far off in the water or under
+  // the bed once the piston has gone). The piston's own particles still see the bed as solid:
+  // its front faces +x, its foot row gets no downward part.
+  const std::string dir = test::fresh_dir("normals_under_piston");
+  gencase::generate_case(test::write_text(dir + "/p_Def.xml", flume_2d("0", true).str()), dir + "/run");
+  const ParticleArrays a = read_particle_file(dir + "/run/initial.h5");
+  const double dp = 0.01;
+  for (double x : {-0.04, -0.03, -0.02, -0.01, 0.0, 0.01}) expect_normal(normal_at(a, dp, x, 0, 0), 0, 0, 1);
+  expect_normal(normal_at(a, dp, -0.02, 0, -0.01), 0, 0, 3);
+  expect_normal(normal_at(a, dp, 0.0, 0, 0.01), 1, 0, 0);
+  expect_normal(normal_at(a, dp, 0.0, 0, 0.2), 1, 0, 0);
+  expect_normal(normal_at(a, dp, -0.01, 0, 0.01), 3, 0, 0);
+}
+
 TEST(Normals, AClosedObstacleFacesOutwardsAndItsInsideIsDry) {
   // A 3D tank with a hollow column (faces drawn, inside cut out): its wall particles face the
   // water around it, and the empty nodes inside it, which no water can reach, are not wet
