@@ -41,7 +41,7 @@ import numpy as np
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
-from runs import RunError, set_dp, set_level_gauges, set_parameter, water_lost  # noqa: E402
+from runs import RunError, put_parameter, set_dp, set_level_gauges, set_parameter, water_lost  # noqa: E402
 from waveflume import read_level  # noqa: E402
 
 G = 9.81
@@ -97,7 +97,7 @@ def lengthen(text, extra):
     return text
 
 
-def flap_case(text, order, height, period, dp, tmax, xs, extra, paddle="flap", boundary=None):
+def flap_case(text, order, height, period, dp, tmax, xs, extra, paddle="flap", boundary=None, no_penetration=None):
     text = lengthen(text, extra)
     text = set_parameter(text, "TimeMax", "%g" % tmax)
     if dp is not None:
@@ -114,6 +114,8 @@ def flap_case(text, order, height, period, dp, tmax, xs, extra, paddle="flap", b
         raise SystemExit("the case has no single <piston> to replace")
     if boundary is not None:
         text = set_parameter(text, "Boundary", {"dbc": "1", "mdbc": "2"}[boundary])
+    if no_penetration is not None:
+        text = put_parameter(text, "NoPenetration", str(no_penetration))
     return set_level_gauges(text, xs), depth
 
 
@@ -222,6 +224,8 @@ def main():
     p.add_argument("--paddle", choices=["flap", "piston"], default="flap",
                    help="piston: the case's own piston at waveorder 1 and 2 (Madsen), for comparison")
     p.add_argument("--boundary", choices=["dbc", "mdbc"], default=None, help="the boundary condition (default: the case's)")
+    p.add_argument("--no-penetration", type=int, choices=[0, 1], default=None,
+                   help="the NoPenetration parameter (default: the case's; a flap under mDBC needs 1, docs/WAVES.md)")
     p.add_argument("--longer", type=float, default=0.0, help="metres added to the flume (water, tank, damping zone)")
     p.add_argument("--reuse", action="store_true", help="analyse runs left in WORK")
     p.add_argument("--max-lost", type=float, default=0.0,
@@ -234,7 +238,8 @@ def main():
     source = pathlib.Path(a.case).read_text()
     runs, depth = {}, None
     for order in (1, 2):
-        text, depth = flap_case(source, order, a.height, a.period, a.dp, a.tmax, xs, a.longer, a.paddle, a.boundary)
+        text, depth = flap_case(source, order, a.height, a.period, a.dp, a.tmax, xs, a.longer, a.paddle, a.boundary,
+                                a.no_penetration)
         runs[order] = work / f"{a.paddle}_order{order}"
         if not a.reuse:
             case = work / f"{a.paddle}_order{order}_Def.xml"

@@ -103,6 +103,7 @@ const std::map<std::string, Setter>& table() {
        }}},
       {"MdbcThreshold",
        {[](auto& d, auto e, P& p) { p.mdbc_threshold = positive(d, e, true); }}},
+      {"NoPenetration", {[](auto& d, auto e, P& p) { p.no_penetration = choice(d, e, 0, 1); }}},
   };
   return t;
 }
@@ -139,6 +140,11 @@ Parameters read_parameters(const XmlDoc& doc, const XmlElement* parameters) {
   if (p.rhop_out_min >= p.rhop_out_max) {
     doc.fail(parameters, "RhopOutMin must be below RhopOutMax", "e.g. 700 and 1300 for water");
   }
+  if (p.no_penetration == 1 && p.boundary != 2) {
+    doc.fail(parameters, "NoPenetration 1 (line " + std::to_string(seen["NoPenetration"]) +
+                             ") works with mDBC's normals, and Boundary is " + std::to_string(p.boundary),
+             "set Boundary to 2 or remove NoPenetration");
+  }
   return p;
 }
 
@@ -158,7 +164,8 @@ std::vector<std::pair<std::string, std::string>> parameter_values(const Paramete
           {"TimeMax", d(p.time_max)},                 {"TimeOut", d(p.time_out)},
           {"MinFluidStop", d(1.0 - p.parts_out_max)}, {"RhopOutMin", d(p.rhop_out_min)},
           {"RhopOutMax", d(p.rhop_out_max)},         {"Boundary", i(p.boundary)},
-          {"SlipMode", i(p.slip_mode)},               {"MdbcThreshold", d(p.mdbc_threshold)}};
+          {"SlipMode", i(p.slip_mode)},               {"MdbcThreshold", d(p.mdbc_threshold)},
+          {"NoPenetration", i(p.no_penetration)}};
 }
 
 }  // namespace sph

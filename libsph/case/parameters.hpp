@@ -35,6 +35,7 @@ struct Parameters {
   int boundary = 1;             ///< 1 DBC, 2 mDBC (English et al. 2022)
   int slip_mode = 1;            ///< mDBC: 1 boundary velocity zero (the only mode read)
   double mdbc_threshold = 0;    ///< mDBC: least kernel sum at the ghost node to correct
+  int no_penetration = 0;       ///< mDBC: 1 stops fluid moving into a wall closer than dp/4
 
   /// The keys as read (or defaulted), with their values as text, for the resolved case.xml.
   std::map<std::string, std::string> given;

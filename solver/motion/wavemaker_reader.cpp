@@ -166,6 +166,16 @@ struct Reader {
     }
   }
 
+  /// Under mDBC a flap's foot lets water into the bed without the no-penetration condition.
+  void warn_flap_under_mdbc(const WavePaddleSpec& s) const {
+    if (s.kind != PaddleKind::kFlap || c.parameters.boundary != 2 || c.parameters.no_penetration != 0) return;
+    warnings.push_back(s.where +
+                       ": a flap under mDBC (Boundary 2) without the no-penetration condition: water in the corner "
+                       "between the turning plate and the bed gets into the bed (0.3-0.4 % of a flume's water in "
+                       "14.4 s at dp 0.015, none with it: docs/WAVES.md); add <parameter key=\"NoPenetration\" "
+                       "value=\"1\"/>");
+  }
+
   std::unique_ptr<WavePaddle> regular(const XmlElement* e, PaddleKind kind) const {
     WavePaddleSpec s;
     s.kind = kind;
@@ -204,6 +214,7 @@ struct Reader {
     for (const std::string& w :
          wave_warnings(s.height * s.gain, s.period, s.depth, ctx.g, ctx.dp, s.where))
       warnings.push_back(w);
+    warn_flap_under_mdbc(s);
     if (s.wave_order == 2 && kind == PaddleKind::kFlap) {
       warnings.push_back(s.where +
                          ": waveorder 2 on a flap: the second-order stroke (evanescent modes included) agrees with an "
@@ -325,6 +336,7 @@ struct Reader {
     for (const std::string& w :
          wave_warnings(s.height * s.gain, s.period, s.depth, ctx.g, ctx.dp, s.where))
       warnings.push_back(w);
+    warn_flap_under_mdbc(s);
     return std::make_unique<WavePaddle>(std::move(s));
   }
 

@@ -157,6 +157,7 @@ std::string run_json_text(const RunSummary& s) {
         (excluded.size() > 1 ? ", " : "") + json_string(reason) + ": " + json_integer(count);
   field("excluded", excluded + "}");
   field("dt_clamped", json_integer(s.dt_clamped));
+  field("no_penetration", json_integer(s.no_penetration));
   field("exit_reason", json_string(s.exit_reason));
   field("kernel", json_string(s.kernel));
   field("viscosity", json_string(s.viscosity));

@@ -53,6 +53,7 @@ struct RunSummary {
   std::uint64_t peak_memory_bytes = 0;
   std::map<std::string, std::uint64_t> excluded;  ///< by reason name
   std::uint64_t dt_clamped = 0;
+  std::uint64_t no_penetration = 0;  ///< NoPenetration: fluid particle-steps whose velocity it changed
   std::string exit_reason;  ///< "finished", "parts out limit", "unstable: ...", "signal"
   std::string kernel, viscosity, density_diffusion, integrator;
   int rebalances = 0;

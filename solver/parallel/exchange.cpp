@@ -233,7 +233,9 @@ void Halo::post(const ParticleState& s, bool full) {
   if (size_ == 1) return;
   // With SPS the particle's tau (6 floats) follows the record.
   const std::size_t base = full ? sizeof(HaloFull) : sizeof(HaloRefresh);
-  const std::size_t record = base + (s.has_tau ? 6 * sizeof(float) : 0);
+  const std::size_t tau = s.has_tau ? 6 * sizeof(float) : 0;
+  const bool normals = full && carry_normals_;
+  const std::size_t record = base + tau + (normals ? 3 * sizeof(float) : 0);
   send_buf_.resize(send_total_ * record);
   recv_buf_.resize(recv_total_ * record);
   std::size_t at = 0;
@@ -271,6 +273,7 @@ void Halo::post(const ParticleState& s, bool full) {
         std::memcpy(out + k * record, &h, base);
       }
       if (s.has_tau) std::memcpy(out + k * record + base, s.tau.data() + 6 * r, 6 * sizeof(float));
+      if (normals) std::memcpy(out + k * record + base + tau, s.normal.data() + 3 * r, 3 * sizeof(float));
     }
     requests_.emplace_back();
     MPI_Isend(out, static_cast<int>(rows.size() * record), MPI_BYTE, q, full ? 21 : 22, comm_, &requests_.back());
@@ -302,13 +305,17 @@ double Halo::finish_full(ParticleState& s) {
   s.type.resize(n);
   s.id.resize(n);
   s.mk.resize(n, 0);
-  const std::size_t record = sizeof(HaloFull) + (s.has_tau ? 6 * sizeof(float) : 0);
+  const std::size_t tau = s.has_tau ? 6 * sizeof(float) : 0;
+  const std::size_t record = sizeof(HaloFull) + tau + (carry_normals_ ? 3 * sizeof(float) : 0);
   if (s.has_tau) s.tau.resize(6 * n);
+  if (carry_normals_) s.normal.resize(3 * n);
   for (std::size_t k = 0; k < recv_total_; ++k) {
     HaloFull h;
     std::memcpy(&h, recv_buf_.data() + k * record, sizeof(HaloFull));
     const std::size_t r = s.owned + k;
     if (s.has_tau) std::memcpy(s.tau.data() + 6 * r, recv_buf_.data() + k * record + sizeof(HaloFull), 6 * sizeof(float));
+    if (carry_normals_)
+      std::memcpy(s.normal.data() + 3 * r, recv_buf_.data() + k * record + sizeof(HaloFull) + tau, 3 * sizeof(float));
     for (int c = 0; c < 3; ++c) {
       s.pos[3 * r + c] = h.pos[c];
       s.vel[3 * r + c] = h.vel[c];

@@ -49,9 +49,12 @@ class Halo {
   /// blocks of a foreign block): with the halo, what the border pass needs.
   const std::vector<std::uint8_t>& near_border() const { return near_; }
 
-  /// Starts sending the planned rows (pos, vel, rho, type, id; tau with SPS viscosity) and
-  /// receiving the others'.
+  /// Starts sending the planned rows (pos, vel, rho, type, id; tau with SPS viscosity; the
+  /// normal when carry_normals is set) and receiving the others'.
   void post_full(const ParticleState& s);
+  /// The full exchange carries each row's mDBC normal too (the no-penetration condition reads
+  /// the halo's walls). The state must have normals.
+  void carry_normals(bool on) { carry_normals_ = on; }
   /// Waits for post_full's messages and appends the received particles to `s` as halo rows
   /// (rows [owned, owned + halo_size())), by source rank. Returns the seconds spent waiting.
   double finish_full(ParticleState& s);
@@ -78,6 +81,7 @@ class Halo {
   std::vector<std::uint8_t> border_, near_;
   std::vector<unsigned char> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
+  bool carry_normals_ = false;
   // The ranks other than this one adjacent to a block: cached until the partition changes.
   std::unordered_map<std::uint64_t, std::vector<int>> foreign_;
   std::unordered_map<std::uint64_t, bool> near_block_;

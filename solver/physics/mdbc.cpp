@@ -1,6 +1,9 @@
 #include "solver/physics/mdbc.hpp"
 
 #include <cmath>
+#include <string>
+
+#include "core/error.hpp"
 
 #include "kernels/cubic_spline.hpp"
 #include "kernels/wendland.hpp"
@@ -178,7 +181,117 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
   return {first, zeroth, dry, kept};
 }
 
+/// One wall seen by a fluid particle: the boundary particle, its unit normal, its distance.
+struct Wall {
+  std::uint32_t row = 0;
+  double r2 = 0;
+  double n[3] = {0, 0, 0};
+  double half = 0;  // |normal| / 2: from the particle to the surface
+  bool found = false;
+};
+
+template <class Kernel>
+std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                             std::span<const std::uint32_t> targets, const MdbcSettings& s, bool verlet,
+                             ScratchArena& scratch) {
+  const Kernel kernel(s.h);
+  const ScratchArena::Scope scope(scratch);
+  const std::size_t ns = cells.size();
+  const std::uint32_t* row_of = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
+  const auto fluid = static_cast<std::uint8_t>(ParticleType::kFluid);
+  const std::uint8_t* type = st.type.data();
+  // walls_before[k]: boundary particles among sorted positions [0, k): ranges without any
+  // (the fluid's own cells) are skipped without being read.
+  std::uint32_t* const walls_before = scratch.take<std::uint32_t>(ns + 1).data();
+  {
+    std::uint32_t c = 0;
+    for (std::size_t k = 0; k < ns; ++k) {
+      walls_before[k] = c;
+      c += type[row_of ? row_of[k] : k] != fluid ? 1u : 0u;
+    }
+    walls_before[ns] = c;
+  }
+  const double support2 = kernel.support() * kernel.support();
+  const double band = 0.25 * s.dp;
+  const std::int64_t n = static_cast<std::int64_t>(targets.empty() ? cells.size() : targets.size());
+  const double* pos = st.pos.data();
+  float* vel = st.vel.data();
+  float* vel_prev = verlet ? st.vel_prev.data() : nullptr;
+  const float* normal = st.normal.data();
+  std::uint64_t changed = 0;
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : changed) if (n >= 4096)
+  for (std::int64_t t = 0; t < n; ++t) {
+    const std::uint32_t k = targets.empty() ? static_cast<std::uint32_t>(t) : targets[t];
+    const std::uint32_t i = row_of ? row_of[k] : k;
+    if (type[i] != fluid) continue;
+    const double* xi = pos + 3 * i;
+    Wall first, second;
+    // The nearest wall particle, then the nearest whose normal is more than 45 degrees off
+    // the first's: two passes over the same ranges, each in (cell, id) order.
+    for (int round = 0; round < 2; ++round) {
+      Wall& w = round == 0 ? first : second;
+      cells.for_each_neighbour_range(cells.grid().coords(xi[0], xi[1], xi[2]), [&](std::uint32_t lo, std::uint32_t hi) {
+        if (walls_before[hi] == walls_before[lo]) return;
+        for (std::uint32_t q = lo; q < hi; ++q) {
+          const std::uint32_t b = row_of ? row_of[q] : q;
+          if (type[b] == fluid) continue;
+          const float* nb = normal + 3 * b;
+          const double len2 = double(nb[0]) * nb[0] + double(nb[1]) * nb[1] + double(nb[2]) * nb[2];
+          if (!(len2 > 0)) continue;
+          const double d[3] = {xi[0] - pos[3 * b], xi[1] - pos[3 * b + 1], xi[2] - pos[3 * b + 2]};
+          const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          if (!(r2 < support2) || (w.found && !(r2 < w.r2))) continue;
+          const double len = std::sqrt(len2);
+          const double u[3] = {nb[0] / len, nb[1] / len, nb[2] / len};
+          if (round == 1 && u[0] * first.n[0] + u[1] * first.n[1] + u[2] * first.n[2] > 0.7071067811865476) continue;
+          w.found = true;
+          w.row = b;
+          w.r2 = r2;
+          w.half = 0.5 * len;
+          for (int c = 0; c < 3; ++c) w.n[c] = u[c];
+        }
+      });
+      if (!first.found) break;
+    }
+    bool touched = false;
+    for (const Wall* w : {&first, &second}) {
+      if (!w->found) continue;
+      const std::uint32_t b = w->row;
+      const double dist = (xi[0] - pos[3 * b]) * w->n[0] + (xi[1] - pos[3 * b + 1]) * w->n[1] +
+                          (xi[2] - pos[3 * b + 2]) * w->n[2] - w->half;
+      if (!(dist < band)) continue;
+      float* vi = vel + 3 * i;
+      const double vn = (double(vi[0]) - vel[3 * b]) * w->n[0] + (double(vi[1]) - vel[3 * b + 1]) * w->n[1] +
+                        (double(vi[2]) - vel[3 * b + 2]) * w->n[2];
+      if (!(vn < 0)) continue;
+      const double f = std::min(1.0, 1.0 - dist / band);
+      for (int c = 0; c < 3; ++c) {
+        const float dv = static_cast<float>(-f * vn * w->n[c]);
+        vi[c] += dv;
+        if (vel_prev) vel_prev[3 * i + c] += dv;
+      }
+      touched = true;
+    }
+    changed += touched ? 1 : 0;
+  }
+  return changed;
+}
+
 }  // namespace
+
+std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                                  std::span<const std::uint32_t> targets, const MdbcSettings& settings, bool verlet,
+                                  ScratchArena& scratch) {
+  if (!s.has_normal || s.normal.size() < s.pos.size())
+    throw Error("the no-penetration condition needs the normal of every row the cell list holds (" +
+                std::to_string(s.pos.size() / 3) + " rows, " + std::to_string(s.normal.size() / 3) +
+                " normals): the halo must carry them (Halo::carry_normals)");
+  if (settings.dim == 2)
+    return settings.cubic ? no_penetration<CubicSplineKernel<2, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch)
+                          : no_penetration<WendlandKernel<2, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch);
+  return settings.cubic ? no_penetration<CubicSplineKernel<3, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch)
+                        : no_penetration<WendlandKernel<3, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch);
+}
 
 double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg, std::span<const double> xj,
                     std::span<const float> rhoj, float current, int* how) {

@@ -41,6 +41,7 @@ struct MdbcSettings {
   double mass_fluid = 0;
   double threshold = 0;      ///< MdbcThreshold: least sum V W at the ghost node
   double determinant_limit = 1e-3;
+  double dp = 0;             ///< particle spacing (the no-penetration band is dp / 4)
 };
 
 /// How the corrected particles of one call went.
@@ -69,5 +70,21 @@ MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const 
 /// Same, with scratch of its own.
 MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
                        std::span<const std::uint32_t> targets, const MdbcSettings& settings);
+
+/// The no-penetration condition (parameter NoPenetration 1): a fluid particle closer than dp/4
+/// to a wall's surface may not move further into it. For each fluid row among `targets` the
+/// walls are the nearest boundary particle with a normal within the particle's support and the
+/// nearest one whose normal is not within 45 degrees of the first's (the other wall of a
+/// corner); for each, with n the unit normal, d = (x_i - x_b) . n - |normal|/2 the distance of
+/// the fluid particle from the surface (the normal spans two half layers) and
+/// v_n = (v_i - v_b) . n, an approach v_n < 0 is scaled by 1 - f, f = clamp(1 - 4 d / dp, 0, 1):
+/// untouched at dp/4 and further, stopped on the surface and behind it. The change goes on
+/// the velocity (and on vel_prev when `verlet`, whose leapfrog steps from it). Each fluid
+/// particle writes only its own velocity from the boundary particles' positions, velocities
+/// and normals (rows of `s` in `cells`), so the result is the same for any thread count and,
+/// with the halo's normals, any rank count. Returns the number of particles changed.
+std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+                                  std::span<const std::uint32_t> targets, const MdbcSettings& settings, bool verlet,
+                                  ScratchArena& scratch);
 
 }  // namespace sph::solver

@@ -200,6 +200,8 @@ void Simulation::load() {
     mdbc_settings_.rho0 = constants_.rho0;
     mdbc_settings_.mass_fluid = constants_.massfluid;
     mdbc_settings_.threshold = case_.parameters.mdbc_threshold;
+    mdbc_settings_.dp = header_.dp;
+    no_penetration_ = case_.parameters.no_penetration == 1;
   } else {
     state_.has_normal = false;
     state_.normal.clear();
@@ -209,6 +211,7 @@ void Simulation::load() {
   const int block_cells = std::max(grid_.span, static_cast<int>(std::ceil((2.0 * constants_.h + normal_max) / grid_.cell_size - 1e-9)));
   decomposition_ = std::make_unique<Decomposition>(comm_, grid_, block_cells);
   halo_ = std::make_unique<Halo>(comm_);
+  halo_->carry_normals(no_penetration_);
   std::uint64_t id_end = 0;
   for (std::uint64_t id : state_.id) id_end = std::max(id_end, id + 1);
   for (const ExcludedParticle& e : excluded_) id_end = std::max(id_end, e.id + 1);
@@ -341,12 +344,21 @@ void Simulation::build_merged() {
 void Simulation::correct_boundaries() {
   // Interior rows see owned particles only: the owned list, whose sorted positions are the
   // state's rows. Border rows see the halo too: the merged list.
+  const bool verlet = case_.parameters.step_algorithm != 2;
   if (ranks_ == 1) {
     mdbc_correct(state_, cells_, {}, {}, mdbc_settings_, scratch_);
+    if (no_penetration_)
+      no_penetration_changed_ += mdbc_no_penetration(state_, cells_, {}, {}, mdbc_settings_, verlet, scratch_);
     return;
   }
   mdbc_correct(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_, scratch_);
   mdbc_correct(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_, scratch_);
+  if (no_penetration_) {
+    no_penetration_changed_ +=
+        mdbc_no_penetration(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_, verlet, scratch_);
+    no_penetration_changed_ +=
+        mdbc_no_penetration(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_, verlet, scratch_);
+  }
 }
 
 void Simulation::pass(bool first) {
@@ -768,6 +780,8 @@ RunResult Simulation::run() {
   MPI_Allreduce(MPI_IN_PLACE, &pairs, 1, MPI_UINT64_T, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, hidden, 2, MPI_UINT64_T, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, &peak, 1, MPI_UINT64_T, MPI_SUM, comm_);
+  std::uint64_t no_pen = no_penetration_changed_;
+  MPI_Allreduce(MPI_IN_PLACE, &no_pen, 1, MPI_UINT64_T, MPI_SUM, comm_);
   if (rank_ == 0) {
     RunSummary summary;
     summary.particles = particles_at_start;
@@ -782,6 +796,7 @@ RunResult Simulation::run() {
     summary.peak_memory_bytes = peak;  // all ranks together
     for (const ExcludedParticle& e : excluded_) ++summary.excluded[exclusion_reason_name(e.reason)];
     summary.dt_clamped = dt_clamped_;
+    summary.no_penetration = no_pen;
     summary.exit_reason = reason;
     summary.kernel = interactor_->kernel_name;
     summary.viscosity = interactor_->viscosity_name;

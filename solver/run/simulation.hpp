@@ -116,6 +116,8 @@ class Simulation {
   void move_boundaries(double t0, double t1);
   bool mdbc_ = false;             ///< Boundary 2
   MdbcSettings mdbc_settings_;
+  bool no_penetration_ = false;   ///< NoPenetration 1 (with mDBC)
+  std::uint64_t no_penetration_changed_ = 0;  ///< fluid particle-steps it changed, this rank
   CellList cells_;                ///< owned rows (the state is sorted by it)
   CellList merged_;               ///< owned and halo rows, for border particles
   std::vector<std::uint32_t> row_of_sorted_, border_targets_, merged_rows_;

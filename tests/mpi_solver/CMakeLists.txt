@@ -32,6 +32,8 @@ mpi_ranks_test(mpi_solver_ranks_tcp dambreak2d_mpi_Def.xml ranks_tcp "3" 1.01 5 
 mpi_ranks_test(mpi_solver_ranks_mdbc_2d dambreak2d_mdbc_mpi_Def.xml ranks_mdbc_2d "2 3" 1.01 5)
 mpi_ranks_test(mpi_solver_ranks_mdbc_3d dambreak3d_mdbc_mpi_Def.xml ranks_mdbc_3d "2 4" 1.0 1)
 mpi_ranks_test(mpi_solver_ranks_mdbc_waves waveflume_mdbc_mpi_Def.xml ranks_mdbc_waves "2 3" 1.0 20)
+# The no-penetration condition reads the halo's walls and their normals; it must have acted.
+mpi_ranks_test(mpi_solver_ranks_nopen dambreak2d_nopen_mpi_Def.xml ranks_nopen "2 3" 1.01 5)
 mpi_restart_test(mpi_solver_restart_mdbc_2_to_3 dambreak2d_mdbc_mpi_Def.xml restart_mdbc 2 3 0.1)
 mpi_restart_test(mpi_solver_restart_2_to_3 dambreak2d_mpi_Def.xml restart 2 3 0.1)
 # Laminar + SPS viscosity: the stress is state (halo, migration, checkpoint).
@@ -40,6 +42,7 @@ mpi_restart_test(mpi_solver_restart_sps_2_to_3 dambreak2d_sps_mpi_Def.xml restar
 add_test(NAME mpi_solver_rank_failure
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_rank_failure.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/failure)
+set_tests_properties(mpi_solver_ranks_nopen PROPERTIES ENVIRONMENT "EXPECT_POSITIVE=no_penetration")
 set_tests_properties(${mpi_solver_tests} mpi_solver_rank_failure
                      PROPERTIES LABELS "mpi" TIMEOUT 600 PROCESSORS 2)
 

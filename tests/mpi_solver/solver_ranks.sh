@@ -7,7 +7,8 @@
 #
 # usage: solver_ranks.sh MPIEXEC GENCASE SOLVER CASE_DEF.xml WORKDIR "N1 N2 ..." TOL INTERVAL [MPI options...]
 # With INTERVAL 1 the first rebalance must come right after the first step. SOLVER_OPTIONS
-# (environment) adds solver options to every run.
+# (environment) adds solver options to every run; EXPECT_POSITIVE names a run.json count that
+# must be above zero in the 1-rank run (the feature under test acted).
 set -euo pipefail
 mpiexec=$1 gencase=$2 solver=$3 def=$4 work=$5 counts=$6 tolerance=$7 interval=$8
 shift 8
@@ -30,6 +31,11 @@ run() {  # run N DIR
 
 run 1 "$work/np1"
 parts=$(cd "$work/np1/parts" && ls part_*.h5)
+if [ -n "${EXPECT_POSITIVE:-}" ]; then
+  value=$(grep -o "\"$EXPECT_POSITIVE\": [0-9]*" "$work/np1/run.json" | grep -o '[0-9]*$' || true)
+  [ -n "$value" ] && [ "$value" -gt 0 ] || { echo "FAIL: run.json's $EXPECT_POSITIVE is '${value}' in the 1-rank run, not above 0"; exit 1; }
+  echo "1 rank: $EXPECT_POSITIVE $value"
+fi
 [ "$(echo "$parts" | wc -l)" -ge 3 ] || { echo "FAIL: the 1-rank run wrote fewer than 3 parts"; exit 1; }
 status=0
 for n in $counts; do

@@ -18,6 +18,18 @@ def set_parameter(text: str, key: str, value) -> str:
     return new
 
 
+def put_parameter(text: str, key: str, value) -> str:
+    """The case XML text with <parameter key="KEY"> set to value, added at the end of
+    <parameters> when the case has none."""
+    if re.search(r'<parameter key="%s"' % key, text):
+        return set_parameter(text, key, value)
+    new, n = re.subn(r"(\s*)</parameters>", r'\g<1>    <parameter key="%s" value="%s" />\g<1></parameters>' % (key, value),
+                     text, count=1)
+    if n != 1:
+        raise RunError("the case has no </parameters> to add %s to" % key)
+    return new
+
+
 def set_dp(text: str, dp: float) -> str:
     """The case XML text with <definition dp> set to dp."""
     new, n = re.subn(r'<definition dp="[^"]*"', '<definition dp="%g"' % dp, text)

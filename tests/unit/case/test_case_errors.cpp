@@ -160,6 +160,14 @@ TEST(CaseErrors, BothStopCriteria) {
   expect_error(t.str(), 0, "keep one");
 }
 
+TEST(CaseErrors, NoPenetrationWithoutMdbc) {
+  test::CaseText t;
+  t.parameters += R"(<parameter key="NoPenetration" value="1"/>)";
+  expect_error(t.str(), 0, "set Boundary to 2 or remove NoPenetration");
+  t.parameters += R"(<parameter key="Boundary" value="2"/>)";
+  EXPECT_NO_THROW(read_case(XmlDoc::parse(t.str(), "case.xml")));
+}
+
 TEST(CaseErrors, WrongRootElement) {
   expect_error("<cases><casedef/></cases>", 1, "root element must be <case>");
 }

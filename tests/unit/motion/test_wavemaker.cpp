@@ -96,6 +96,27 @@ TEST(Wavemaker, SecondOrderFlapAddsItsHarmonic) {
   EXPECT_TRUE(warned);
 }
 
+TEST(Wavemaker, AFlapUnderMdbcAsksForTheNoPenetrationCondition) {
+  // Water gets into the bed at a flap's foot under mDBC unless NoPenetration is on: the run
+  // says so; not under DBC, not with the condition, not for a piston.
+  const std::string flap = R"(<wavepaddles><flap><mkbound value="1"/><start value="0"/>
+<depth value="0.6"/><flapaxis0 x="0" y="0" z="-0.6"/><flapaxis1 x="0" y="1" z="-0.6"/>
+<waveheight value="0.04"/><waveperiod value="1.2"/></flap></wavepaddles>)";
+  auto warned = [](const std::string& special, const std::string& parameters) {
+    const std::string xml = test::motion_case(kNull, special, parameters);
+    const XmlDoc doc = XmlDoc::parse(xml, "case.xml");
+    const MotionSet m = MotionSet::read(doc, read_case(doc), {});
+    int n = 0;
+    for (const std::string& w : m.warnings()) n += w.find("NoPenetration") != std::string::npos ? 1 : 0;
+    return n;
+  };
+  const std::string mdbc = R"(<parameter key="Boundary" value="2"/>)";
+  EXPECT_EQ(warned(flap, mdbc), 1);
+  EXPECT_EQ(warned(flap, mdbc + R"(<parameter key="NoPenetration" value="1"/>)"), 0);
+  EXPECT_EQ(warned(flap, ""), 0);
+  EXPECT_EQ(warned(piston(), mdbc), 0);
+}
+
 TEST(Wavemaker, RampPhaseGainAndDuration) {
   const MotionSet m =
       read_motion(kNull, R"(<wavepaddles><piston><mkbound value="1"/><start value="1"/>

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -38,6 +39,14 @@ Fluid linear_fluid(int dim, double dp, double w, double top, const double g[3], 
         f.rho.push_back(static_cast<float>(1000.0 + g[0] * x + g[1] * y + g[2] * z));
       }
   return f;
+}
+
+/// Ids in row order, mk 0, every row owned, with normals.
+void finish(ParticleState& s) {
+  for (std::size_t r = 0; r < s.rho.size(); ++r) s.id.push_back(r);
+  s.mk.assign(s.rho.size(), 0);
+  s.owned = s.rho.size();
+  s.has_normal = true;
 }
 
 MdbcSettings settings(int dim, bool cubic, double dp) {
@@ -126,10 +135,7 @@ TEST(Mdbc, CellListPassMatchesTheDirectSumsForAnyThreadCount) {
     s.type.push_back(3);
     s.normal.insert(s.normal.end(), {0.0f, 0.0f, 0.0f});
   }
-  for (std::size_t r = 0; r < s.rho.size(); ++r) s.id.push_back(r);
-  s.mk.assign(s.rho.size(), 0);
-  s.owned = s.rho.size();
-  s.has_normal = true;
+  finish(s);
   const MdbcSettings set = settings(3, false, dp);
   CellList cells;
   CellGrid grid = CellGrid::covering({-0.1, -0.1, -0.1}, {0.1, 0.1, 0.1}, set.h, 3);
@@ -156,6 +162,142 @@ TEST(Mdbc, CellListPassMatchesTheDirectSumsForAnyThreadCount) {
     const float direct = static_cast<float>(mdbc_density(set, xb, xg, f.x, f.rho, 0.0f, &how));
     EXPECT_FLOAT_EQ(by_thread[0][r], direct);
   }
+}
+
+/// A 2D state: a flat bed of three layers under z = 0 over |x| < (half + 1/2) dp (normals up,
+/// 2 (k + 1/2) dp), optionally a vertical wall of three layers left of x = 0 moving at wall_u
+/// (normals +x), and the fluid particles given (x, z, u, w).
+ParticleState wall_state(double dp, bool side_wall, const std::vector<std::array<double, 4>>& fluid, float wall_u,
+                         int half = 8) {
+  ParticleState s;
+  auto add = [&s](double x, double z, float u, const std::array<float, 3>& n, std::uint8_t type) {
+    s.pos.insert(s.pos.end(), {x, 0.0, z});
+    s.vel.insert(s.vel.end(), {u, 0.0f, 0.0f});
+    s.rho.push_back(1000.0f);
+    s.type.push_back(type);
+    s.normal.insert(s.normal.end(), n.begin(), n.end());
+  };
+  for (int layer = 0; layer < 3; ++layer)
+    for (int i = -half; i < half; ++i)
+      add((i + 0.5) * dp, -(layer + 0.5) * dp, 0.0f, {0.0f, 0.0f, float((2 * layer + 1) * dp)}, 0);
+  if (side_wall)
+    for (int layer = 0; layer < 3; ++layer)
+      for (int k = 0; k < 8; ++k)
+        add(-(layer + 0.5) * dp, (k + 0.5) * dp, wall_u, {float((2 * layer + 1) * dp), 0.0f, 0.0f}, 1);
+  for (const auto& f : fluid) {
+    s.pos.insert(s.pos.end(), {f[0], 0.0, f[1]});
+    s.vel.insert(s.vel.end(), {float(f[2]), 0.0f, float(f[3])});
+    s.rho.push_back(1000.0f);
+    s.type.push_back(3);
+    s.normal.insert(s.normal.end(), {0.0f, 0.0f, 0.0f});
+  }
+  finish(s);
+  s.vel_prev = s.vel;
+  return s;
+}
+
+/// Runs the no-penetration pass over `s` (unsorted rows: sorts a copy) and returns the fluid
+/// velocities (x, z) in the order given, and the changed count.
+std::vector<std::array<float, 2>> no_pen(ParticleState s, double dp, bool verlet, std::uint64_t* changed,
+                                        std::vector<std::array<float, 2>>* prev = nullptr, double extent = 0.2) {
+  MdbcSettings set = settings(2, false, dp);
+  set.dp = dp;
+  CellList cells;
+  CellGrid grid = CellGrid::covering({-extent, -0.2, -0.2}, {extent, 0.2, 0.2}, set.h, 2);
+  grid.span = 2;
+  cells.build(grid, s.pos, s.id);
+  s.permute(cells.order());
+  ScratchArena scratch;
+  *changed = mdbc_no_penetration(s, cells, {}, {}, set, verlet, scratch);
+  std::vector<std::array<float, 2>> out(s.owned), out_prev(s.owned);
+  std::size_t nf = 0;
+  for (std::size_t r = 0; r < s.owned; ++r) {
+    out[s.id[r]] = {s.vel[3 * r], s.vel[3 * r + 2]};
+    out_prev[s.id[r]] = {s.vel_prev[3 * r], s.vel_prev[3 * r + 2]};
+    nf += s.type[r] == 3;
+  }
+  out.erase(out.begin(), out.end() - static_cast<std::ptrdiff_t>(nf));
+  out_prev.erase(out_prev.begin(), out_prev.end() - static_cast<std::ptrdiff_t>(nf));
+  if (prev) *prev = out_prev;
+  return out;
+}
+
+TEST(NoPenetration, StopsAnApproachInsideTheBandAndNothingElse) {
+  // The bed's surface is z = 0. Fluid at its lattice height dp/2 or at dp/4 moving down is
+  // untouched (the band starts at dp/4); at dp/8 half of the downward speed goes; on the
+  // surface and below it all of it; tangential speed and a particle moving away stay.
+  const double dp = 0.01;
+  std::uint64_t changed = 0;
+  const std::vector<std::array<double, 4>> fluid = {
+      {0.0, 0.5 * dp, 0.3, -0.2},     // natural height, approaching
+      {0.03, 0.25 * dp, 0.3, -0.2},   // the band's edge
+      {-0.03, 0.125 * dp, 0.3, -0.2}, // half way in
+      {0.06, 0.0, 0.3, -0.2},         // on the surface
+      {-0.06, -0.2 * dp, 0.3, -0.2},  // behind it
+      {0.045, 0.1 * dp, 0.3, 0.2},    // close but moving away
+  };
+  const auto v = no_pen(wall_state(dp, false, fluid, 0.0f), dp, false, &changed);
+  ASSERT_EQ(v.size(), fluid.size());
+  for (const auto& vi : v) EXPECT_FLOAT_EQ(vi[0], 0.3f);  // tangential: untouched
+  EXPECT_FLOAT_EQ(v[0][1], -0.2f);
+  EXPECT_FLOAT_EQ(v[1][1], -0.2f);
+  EXPECT_NEAR(v[2][1], -0.1f, 1e-6);
+  EXPECT_NEAR(v[3][1], 0.0f, 1e-7);
+  EXPECT_NEAR(v[4][1], 0.0f, 1e-7);
+  EXPECT_FLOAT_EQ(v[5][1], 0.2f);
+  EXPECT_EQ(changed, 3u);
+}
+
+TEST(NoPenetration, TakesTheWallsMotionAndBothWallsOfACorner) {
+  // A side wall moving at +0.5 m/s (a piston) beside the bed: a particle in the corner, inside
+  // both bands, moving down and slower than the wall keeps neither approach: it goes with the
+  // wall in x and stops in z. One moving faster than the wall is left alone in x. Under Verlet
+  // vel_prev takes the same change, the leapfrog's base.
+  const double dp = 0.01;
+  std::uint64_t changed = 0;
+  const std::vector<std::array<double, 4>> fluid = {
+      {0.1 * dp, 0.1 * dp, 0.1, -0.3},  // in the corner, overtaken by the wall, sinking
+      {0.1 * dp, 0.1 * dp, 0.8, -0.3},  // in the corner, ahead of the wall, sinking
+      {0.1 * dp, 3.0 * dp, 0.1, 0.0},   // against the wall higher up, overtaken
+  };
+  std::vector<std::array<float, 2>> prev;
+  const auto v = no_pen(wall_state(dp, true, fluid, 0.5f), dp, true, &changed, &prev);
+  ASSERT_EQ(v.size(), 3u);
+  const float f = 1.0f - 0.1f / 0.25f;  // the scale at 0.1 dp from each surface: 0.6
+  EXPECT_NEAR(v[0][0], 0.1f + f * 0.4f, 1e-6);
+  EXPECT_NEAR(v[0][1], -0.3f * (1 - f), 1e-6);
+  EXPECT_FLOAT_EQ(v[1][0], 0.8f);
+  EXPECT_NEAR(v[1][1], -0.3f * (1 - f), 1e-6);
+  EXPECT_NEAR(v[2][0], 0.1f + f * 0.4f, 1e-6);
+  EXPECT_FLOAT_EQ(v[2][1], 0.0f);
+  EXPECT_EQ(changed, 3u);
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    EXPECT_NEAR(prev[k][0] - float(fluid[k][2]), v[k][0] - float(fluid[k][2]), 1e-6);
+    EXPECT_NEAR(prev[k][1] - float(fluid[k][3]), v[k][1] - float(fluid[k][3]), 1e-6);
+  }
+}
+
+TEST(NoPenetration, SameBitsForOneAndTwoThreads) {
+  // 6,000 fluid particles at random over a bed 2 m long, from 0.3 dp inside it to 2 dp above,
+  // with random velocities: the pass (parallel from 4,096 rows) changes the same particles by
+  // the same bits on 1 and 2 threads.
+  const double dp = 0.01;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> ux(-1.0, 1.0), uz(-0.3 * dp, 2.0 * dp), uv(-0.5, 0.5);
+  std::vector<std::array<double, 4>> fluid(6000);
+  for (auto& f : fluid) f = {ux(rng), uz(rng), uv(rng), uv(rng)};
+  const ParticleState s = wall_state(dp, false, fluid, 0.0f, 100);
+  std::vector<std::array<float, 2>> by_thread[2];
+  std::uint64_t changed[2] = {0, 0};
+  for (int threads : {1, 2}) {
+    omp_set_num_threads(threads);
+    by_thread[threads - 1] = no_pen(s, dp, false, &changed[threads - 1], nullptr, 1.1);
+  }
+  EXPECT_EQ(changed[0], changed[1]);
+  // In the band (z < dp/4: 0.55 of the 2.3 dp drawn) and moving down (half): 717 expected,
+  // a binomial spread of 25.
+  EXPECT_NEAR(static_cast<double>(changed[0]), 6000 * 0.55 / 2.3 * 0.5, 100.0);
+  EXPECT_EQ(by_thread[0], by_thread[1]);
 }
 
 }  // namespace

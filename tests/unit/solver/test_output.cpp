@@ -911,6 +911,7 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
   s.peak_memory_bytes = 18446744073709551615ull;
   s.excluded = {{"out of domain", 3}, {"not finite", 1}};
   s.dt_clamped = 2;
+  s.no_penetration = (std::uint64_t{1} << 40) + 5;
   s.exit_reason = "unstable: \"rho\" \\ NaN\nat\tparticle 7 \x01";
   s.kernel = "wendland";
   s.viscosity = "artificial";
@@ -950,6 +951,7 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
                                          "peak_memory_bytes",
                                          "excluded",
                                          "dt_clamped",
+                                         "no_penetration",
                                          "exit_reason",
                                          "kernel",
                                          "viscosity",
@@ -960,6 +962,7 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
                                          "per_rank"};
   EXPECT_EQ(j.order, keys);
   EXPECT_EQ(j.members.at("rebalances").text, "3");
+  EXPECT_EQ(j.members.at("no_penetration").text, "1099511627781");
   EXPECT_EQ(std::strtod(j.members.at("halo_passes_hidden").text.c_str(), nullptr), 0.75);
   const Json& ranks = j.members.at("per_rank");
   ASSERT_EQ(ranks.kind, Json::kArray);
