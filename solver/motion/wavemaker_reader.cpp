@@ -219,8 +219,8 @@ struct Reader {
       warnings.push_back(s.where +
                          ": waveorder 2 on a flap: the second-order stroke (evanescent modes included) agrees with an "
                          "independent solution, but the SPH flap's free second harmonic at kd 0.65 did not follow it "
-                         "(0.05 of the bound one at waveorder 1 and 0.17 at waveorder 2 under DBC; 0.04 and 0.07 under "
-                         "mDBC: docs/WAVES.md), so waveorder 1 left the smaller one there; measure the free second "
+                         "(0.05 of the bound one at waveorder 1 and 0.17 at waveorder 2 under DBC; 0.07 and 0.16 under "
+                         "mDBC with NoPenetration: docs/WAVES.md), so waveorder 1 left the smaller one there; measure the free second "
                          "harmonic along your flume before relying on either order");
     }
     return std::make_unique<WavePaddle>(std::move(s));
