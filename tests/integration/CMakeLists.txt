@@ -88,7 +88,7 @@ set_tests_properties(waveflume2d_coarse PROPERTIES LABELS "integration" TIMEOUT 
 add_test(NAME waveflume2d_paddle_seal
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/paddle_seal.py
                  --gencase $<TARGET_FILE:gencase> --solver $<TARGET_FILE:solver>
-                 --work ${CMAKE_CURRENT_BINARY_DIR}/paddle_seal --dp 0.015 --tmax 1.0 --threads 2)
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/paddle_seal --dp 0.015 --tmax 1.0 --flap-tmax 2.5 --threads 2)
 set_tests_properties(waveflume2d_paddle_seal PROPERTIES LABELS "integration" TIMEOUT 900
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 # A time step that collapses to DtMin is announced in run.log when it happens.
