@@ -76,13 +76,15 @@ MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const 
 /// walls are the nearest boundary particle with a normal within the particle's support and the
 /// nearest one whose normal is not within 45 degrees of the first's (the other wall of a
 /// corner); for each, with n the unit normal, d = (x_i - x_b) . n - |normal|/2 the distance of
-/// the fluid particle from the surface (the normal spans two half layers) and
+/// the fluid particle from the surface (a normal is twice its particle's distance to the
+/// surface) and
 /// v_n = (v_i - v_b) . n, an approach v_n < 0 is scaled by 1 - f, f = clamp(1 - 4 d / dp, 0, 1):
 /// untouched at dp/4 and further, stopped on the surface and behind it. The change goes on
 /// the velocity (and on vel_prev when `verlet`, whose leapfrog steps from it). Each fluid
 /// particle writes only its own velocity from the boundary particles' positions, velocities
 /// and normals (rows of `s` in `cells`), so the result is the same for any thread count and,
-/// with the halo's normals, any rank count. Returns the number of particles changed.
+/// with the halo's normals, any rank count; rows without a normal (a halo that does not carry
+/// them) are an Error. Returns the number of particles changed.
 std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
                                   std::span<const std::uint32_t> targets, const MdbcSettings& settings, bool verlet,
                                   ScratchArena& scratch);
