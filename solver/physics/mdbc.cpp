@@ -124,6 +124,24 @@ double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const dou
   return g.density(s, back, current, how);
 }
 
+/// count[k]: fluid particles (`fluid`; else boundary particles) among the sorted positions
+/// [0, k) of `cells`, k = 0 .. size, in scratch from `scratch`. A neighbour range [lo, hi)
+/// holds none when count[hi] == count[lo].
+const std::uint32_t* count_before(const ParticleState& st, const CellList& cells,
+                                  std::span<const std::uint32_t> row_of_sorted, bool fluid, ScratchArena& scratch) {
+  const std::size_t ns = cells.size();
+  std::uint32_t* const count = scratch.take<std::uint32_t>(ns + 1).data();
+  const std::uint32_t* row = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
+  const auto fl = static_cast<std::uint8_t>(ParticleType::kFluid);
+  std::uint32_t c = 0;
+  for (std::size_t k = 0; k < ns; ++k) {
+    count[k] = c;
+    c += (st.type[row ? row[k] : k] == fl) == fluid ? 1u : 0u;
+  }
+  count[ns] = c;
+  return count;
+}
+
 template <int Dim, class Kernel>
 MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
                   std::span<const std::uint32_t> targets, const MdbcSettings& s, ScratchArena& scratch) {
@@ -131,18 +149,7 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
   // fluid_before[k]: fluid particles among sorted positions [0, k). A neighbour range with no
   // fluid (a wall's own rows, the air) is skipped without being read: the result is the same.
   const ScratchArena::Scope scope(scratch);
-  const std::size_t ns = cells.size();
-  std::uint32_t* const fluid_before = scratch.take<std::uint32_t>(ns + 1).data();
-  {
-    const std::uint32_t* row = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
-    const auto fl = static_cast<std::uint8_t>(ParticleType::kFluid);
-    std::uint32_t c = 0;
-    for (std::size_t k = 0; k < ns; ++k) {
-      fluid_before[k] = c;
-      c += st.type[row ? row[k] : k] == fl ? 1u : 0u;
-    }
-    fluid_before[ns] = c;
-  }
+  const std::uint32_t* const fluid_before = count_before(st, cells, row_of_sorted, true, scratch);
   const double support2 = kernel.support() * kernel.support();
   const std::uint32_t* row_of = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
   const std::int64_t n = static_cast<std::int64_t>(targets.empty() ? cells.size() : targets.size());
@@ -196,21 +203,11 @@ std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span
                              ScratchArena& scratch) {
   const Kernel kernel(s.h);
   const ScratchArena::Scope scope(scratch);
-  const std::size_t ns = cells.size();
   const std::uint32_t* row_of = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
   const auto fluid = static_cast<std::uint8_t>(ParticleType::kFluid);
   const std::uint8_t* type = st.type.data();
-  // walls_before[k]: boundary particles among sorted positions [0, k): ranges without any
-  // (the fluid's own cells) are skipped without being read.
-  std::uint32_t* const walls_before = scratch.take<std::uint32_t>(ns + 1).data();
-  {
-    std::uint32_t c = 0;
-    for (std::size_t k = 0; k < ns; ++k) {
-      walls_before[k] = c;
-      c += type[row_of ? row_of[k] : k] != fluid ? 1u : 0u;
-    }
-    walls_before[ns] = c;
-  }
+  // Ranges without boundary particles (the fluid's own cells) are skipped without being read.
+  const std::uint32_t* const walls_before = count_before(st, cells, row_of_sorted, false, scratch);
   const double support2 = kernel.support() * kernel.support();
   const double band = 0.25 * s.dp;
   const std::int64_t n = static_cast<std::int64_t>(targets.empty() ? cells.size() : targets.size());
