@@ -1,6 +1,7 @@
 #include "solver/integrate/integrators.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace sph::solver {
 namespace {
@@ -90,6 +91,22 @@ void verlet_step(ParticleState& s, const Derivatives& d, double dt, bool euler, 
       s.vel[3 * r + c] = v_base + step * a;
     }
   }
+}
+
+std::vector<std::string> integrator_warnings(const Parameters& p, double cfl) {
+  std::vector<std::string> out;
+  if (p.step_algorithm == 1 && p.density_dt != 0 && p.verlet_steps > 10) {
+    char text[640];
+    std::snprintf(text, sizeof text,
+                  "Verlet with density diffusion and VerletSteps %d (CFL %g): between Euler steps the 2 dt "
+                  "step grows the sign-alternating second solution of the diffusion's damping; on the stress "
+                  "dam break (docs/STABILITY.md) VerletSteps 40 is unstable from CFL 0.3, 1.5 times 0.2, and "
+                  "VerletSteps 10 only from 0.6, at the same cost per step: set VerletSteps 10, or use "
+                  "Symplectic (StepAlgorithm 2)",
+                  p.verlet_steps, cfl);
+    out.emplace_back(text);
+  }
+  return out;
 }
 
 }  // namespace sph::solver

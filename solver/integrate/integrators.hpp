@@ -3,6 +3,10 @@
 // their density is kept >= rho0, as DualSPHysics does for dynamic boundaries).
 
 #include <cstdint>
+#include <string>
+#include <vector>
+
+#include "case/parameters.hpp"
 
 #include "solver/state/particle_state.hpp"
 
@@ -28,5 +32,11 @@ void verlet_step(ParticleState& s, const Derivatives& d, double dt, bool euler, 
 /// Allocates the history arrays an integrator needs (Symplectic: pos, vel, rho; Verlet: vel, rho
 /// set to the current values, so the first step behaves as an Euler step would).
 void allocate_history(ParticleState& s, int step_algorithm);
+
+/// What the run log should warn of in the integrator's settings: Verlet with density diffusion
+/// and more than 10 steps between Euler steps (docs/STABILITY.md, "Why Verlet's margin depends
+/// on VerletSteps": the 2 dt step grows the sign-alternating solution a damping term has, which
+/// only the Euler step removes). `cfl` is the case's CFL number, quoted in the text.
+std::vector<std::string> integrator_warnings(const Parameters& p, double cfl);
 
 }  // namespace sph::solver

@@ -690,6 +690,7 @@ RunResult Simulation::run() {
                decomposition_->block_edge_cells(), constants_.dim, grid_.cell_size * decomposition_->block_edge_cells(),
                static_cast<double>(max_owned) * ranks_ / std::max<double>(1, static_cast<double>(sum))));
   }
+  for (const std::string& line : integrator_warnings(case_.parameters, case_.constants.cflnumber)) say("Warning: " + line);
   for (const std::string& line : motion_.describe()) say("Motion: " + line);
   for (const std::string& line : motion_.warnings()) say("Warning: " + line);
   for (const std::string& line : damping_.describe()) say("Damping: " + line);

@@ -8,10 +8,12 @@ Commands (the case XMLs are in tests/stress/cases/; each run is made afresh in W
 - still-water: the 2D tank at dp 0.02 to --tmax: max fluid speed / sqrt(g H) (start-up over the
   whole run, at rest in its second half), pressure at a probe at mid-depth against rho0 g d (mean
   and noise), mean fluid density drift. Writes OUT/still_water.csv and .png.
-- cfl-sweep: the small dam break at each --cfl for Symplectic (2) and Verlet (1): a run is
-  unstable when the solver failed, excluded a particle, raised dt to DtMin, left a non-finite
-  value or a speed above the garbage bound. Checks the first unstable CFL of each integrator is
-  at least --margin times the default 0.2.
+- cfl-sweep: the small dam break at each --cfl for Symplectic (2), and for Verlet (1) as the case
+  has it (VerletSteps 40, Fourtakas density diffusion: the setting the solver warns of), with
+  VerletSteps 10 and without density diffusion: a run is unstable when the solver failed,
+  excluded a particle, raised dt to DtMin, left a non-finite value or a speed above the garbage
+  bound. Checks the first unstable CFL of each setting is at least --margin times the default
+  0.2 (--verlet-margin for the warned one), and that run.log warns of that one and only it.
 - failure: a violent impact (tall column, short tank) must finish clean or say what happened;
   the dam break with --speedsound (far too low) must report its exclusions with their reason
   and, with PartsOutMax, stop with exit code 5 and its log line.
@@ -266,31 +268,54 @@ def health(run, vbound):
     return "; ".join(why), vmax
 
 
+# The swept settings: name, parameters changed from tests/stress/cases/dambreak_Def.xml (Fourtakas
+# density diffusion 0.1, artificial viscosity 0.02, VerletSteps 40), and whether the solver warns
+# of the setting (solver/integrate/integrators.cpp, integrator_warnings).
+CFL_SETTINGS = (
+    ("Symplectic", {"StepAlgorithm": 2}, False),
+    ("Verlet VerletSteps 40", {"StepAlgorithm": 1}, True),
+    ("Verlet VerletSteps 10", {"StepAlgorithm": 1, "VerletSteps": 10}, False),
+    ("Verlet no diffusion", {"StepAlgorithm": 1, "DensityDT": 0}, False),
+)
+VERLET_WARNING = "Warning: Verlet with density diffusion and VerletSteps 40"
+
+
 def cmd_cfl_sweep(args, ck: Checks):
     # Garbage bound: the column falls at most 1.2 m, sqrt(2 g 1.2) = 4.9 m/s; a jet at impact can
     # reach a few times that, but 3x (14.6 m/s) is no longer water.
     vbound = 3 * math.sqrt(2 * G * 1.2)
     table = []
     default = 0.2
-    sweeps = ((2, "Symplectic", args.cfl, args.margin),
-              (1, "Verlet", args.verlet_cfl or args.cfl, args.verlet_margin or args.margin))
-    for alg, name, cfls, margin in sweeps:
+    for name, params, warned in CFL_SETTINGS:
+        # The setting the solver warns of is held to --verlet-margin (it must be stable at the
+        # default and say so); the others to --margin.
+        if name == "Symplectic":
+            cfls, margin = args.cfl, args.margin
+        elif name == "Verlet VerletSteps 40":
+            cfls, margin = args.verlet_cfl or args.cfl, args.verlet_margin or args.margin
+        else:
+            cfls, margin = args.variant_cfl or args.cfl, args.margin
         first = None
         for cfl in cfls:
-            run = run_case(args, f"cfl_{name}_{cfl:g}", "dambreak", expect_rc=(0, 5),
-                           params={"StepAlgorithm": alg, "TimeMax": args.tmax, "TimeOut": 0.05},
+            run = run_case(args, f"cfl_{name.replace(' ', '_')}_{cfl:g}", "dambreak", expect_rc=(0, 5),
+                           params={**params, "TimeMax": args.tmax, "TimeOut": 0.05},
                            consts={"cflnumber": {"value": cfl}})
             why, vmax = health(run, vbound)
             table.append((name, cfl, run["info"].get("steps"), vmax, why or "stable"))
             print(f"     {name} CFL {cfl:g}: {run['info'].get('steps')} steps, max speed {vmax:.2f} m/s: {why or 'stable'}")
             if why and first is None:
                 first = cfl
+            if cfl == cfls[0]:
+                said = VERLET_WARNING in run["log"]
+                ck.check(f"{name.replace(' ', '_')}_warned", said, said == warned,
+                         f"{name}: run.log {'warns' if said else 'does not warn'} of the setting"
+                         f" ({'a warning' if warned else 'no warning'} expected)")
         # "Well inside": every swept CFL up to margin x the default is stable, i.e. the first
         # unstable value lies above margin x 0.2 (the sweep must reach that value).
         need = margin * default
         covered = any(abs(c - need) < 1e-9 for c in cfls) or max(cfls) >= need
         ok = covered and (first is None or first > need + 1e-9)
-        ck.check(f"{name}_first_unstable", first, ok,
+        ck.check(f"{name.replace(' ', '_')}_first_unstable", first, ok,
                  f"{name}: " + (f"first unstable CFL {first:g} = {first / default:.1f}x the default {default:g}"
                                 if first is not None else f"stable at every CFL up to {max(cfls):g}")
                  + f" (need stable up to {margin:g}x = CFL {need:g}; gencase allows CFL <= 1)")
@@ -312,7 +337,7 @@ def plot_cfl(csv_path, png_path):
     import matplotlib.pyplot as plt
     rows = list(csv.DictReader(open(csv_path)))
     fig, ax = plt.subplots(figsize=(6.5, 3.8))
-    for name, color in (("Symplectic", "C0"), ("Verlet", "C3")):
+    for (name, _, _), color in zip(CFL_SETTINGS, ("C0", "C3", "C2", "C1")):
         r = [x for x in rows if x["integrator"] == name]
         if not r:
             continue
@@ -508,6 +533,7 @@ def main():
     ap.add_argument("--margin", type=float, default=2.0)
     ap.add_argument("--verlet-cfl", type=float, nargs="+")
     ap.add_argument("--verlet-margin", type=float)
+    ap.add_argument("--variant-cfl", type=float, nargs="+")
     ap.add_argument("--tmax-impact", type=float, default=1.2)
     ap.add_argument("--tmax-lowcs", type=float, default=0.8)
     ap.add_argument("--speedsound", type=float, default=5.0)

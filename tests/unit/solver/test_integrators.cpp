@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "io/particle_arrays.hpp"
 #include "solver/integrate/integrators.hpp"
@@ -74,6 +75,55 @@ TEST(Integrators, VerletAmplifiesAnUndampedOscillationAtEveryStep) {
     });
     EXPECT_NEAR(g, c.radius, 1e-4) << "w dt " << c.w << ", Euler every " << c.verlet_steps;
   }
+}
+
+TEST(Integrators, VerletGrowsTheAlternatingSolutionOfADampingForce) {
+  // a = -g v, a drag (as artificial viscosity is; density diffusion is the same on rho): the
+  // 2 dt step v' = v_prev - 2 g v has the roots -g +- sqrt(1 + g^2), and the second,
+  // -(g + sqrt(1 + g^2)), alternates in sign and grows: 1.051249 per step at g dt 0.05
+  // (Richardson's scheme for the heat equation, unstable at every dt). The Euler step goes on
+  // from v alone and drops it: with one every 40 steps the cycle decays, 0.952030 per step
+  // (computed from the product of the step matrices), close to the drag's own exp(-0.05) = 0.951.
+  // The instability of the sweep in docs/STABILITY.md is this growth acting on the fluid's
+  // acoustic oscillation, which the Euler step amplifies in turn.
+  constexpr double g = 0.05;
+  for (const auto& [verlet_steps, radius] : {std::pair{0, 1.051249}, std::pair{40, 0.952030}}) {
+    Oscillator o(1.0, 1);
+    o.s.vel[0] = 1.0f;
+    o.s.vel_prev[0] = 1.0f;
+    const auto step = [&](int k) {
+      o.d.ace[0] = static_cast<float>(-g * o.s.vel[0]);
+      verlet_step(o.s, o.d, 1.0, verlet_steps > 0 && (k + 1) % verlet_steps == 0, kRho0);
+    };
+    // From step 200 to 400: cycle boundaries for the Euler case; for the pure 2 dt step the
+    // decaying root (0.951 per step) is 1e-7 of the growing one by step 200.
+    double a_from = 0;
+    for (int k = 0; k < 400; ++k) {
+      if (k == 200) a_from = std::abs(o.s.vel[0]);
+      step(k);
+    }
+    const double measured = std::pow(std::abs(o.s.vel[0]) / a_from, 1.0 / 200);
+    EXPECT_NEAR(measured, radius, 1e-5) << "Euler every " << verlet_steps;
+  }
+}
+
+TEST(Integrators, VerletWithDensityDiffusionAndLongEulerIntervalsIsWarned) {
+  Parameters p;
+  p.step_algorithm = 1;
+  p.density_dt = 2;
+  p.verlet_steps = 40;
+  const auto w = integrator_warnings(p, 0.2);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("VerletSteps 40 (CFL 0.2)"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("set VerletSteps 10"), std::string::npos) << w[0];
+  p.verlet_steps = 10;  // the interval that holds the margin
+  EXPECT_TRUE(integrator_warnings(p, 0.2).empty());
+  p.verlet_steps = 40;
+  p.density_dt = 0;  // no damping term for the 2 dt step to grow: VerletSteps 40 holds CFL 0.6
+  EXPECT_TRUE(integrator_warnings(p, 0.2).empty());
+  p.density_dt = 2;
+  p.step_algorithm = 2;
+  EXPECT_TRUE(integrator_warnings(p, 0.2).empty());
 }
 
 TEST(Integrators, SymplecticIsNeutralUpToTwiceTheOscillationTimeScale) {
