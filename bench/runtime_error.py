@@ -4,7 +4,8 @@ still-water tank (cases/still_water_2d) at a ladder of dp for the main option se
 per run and the Pareto picture.
 
 Each option set changes one thing from the case's own options (Symplectic, Wendland,
-Fourtakas density diffusion 0.1, artificial viscosity, DBC): Verlet; cubic spline; no density
+Fourtakas density diffusion 0.1, artificial viscosity, DBC): Verlet (VerletSteps 40, the
+default); Verlet with an Euler step every 10 steps (VerletSteps 10); cubic spline; no density
 diffusion; Molteni-Colagrossi; mDBC.
 
 - dambreak2d: tests/validation/dambreak2d.py runs gencase and the solver and measures the surge
@@ -32,7 +33,7 @@ import subprocess
 import sys
 
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "tests/validation"))
-from runs import set_parameter, write_case  # noqa: E402
+from runs import put_parameter, write_case  # noqa: E402
 
 HERE = pathlib.Path(__file__).resolve().parent
 SOURCE = HERE.parent
@@ -43,6 +44,7 @@ CASES = {
 OPTION_SETS = {
     "symplectic-wendland-fourtakas": {},
     "verlet": {"StepAlgorithm": "1"},
+    "verlet-10": {"StepAlgorithm": "1", "VerletSteps": "10"},
     "cubic": {"Kernel": "1"},
     "no-diffusion": {"DensityDT": "0"},
     "molteni": {"DensityDT": "1"},
@@ -52,7 +54,7 @@ OPTION_SETS = {
 
 def with_options(text, overrides):
     for key, value in overrides.items():
-        text = set_parameter(text, key, value)
+        text = put_parameter(text, key, value)
     return text
 
 
