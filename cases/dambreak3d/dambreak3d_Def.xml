@@ -57,7 +57,7 @@
     <execution>
         <parameters>
             <parameter key="StepAlgorithm" value="1" comment="1 Verlet, 2 Symplectic" />
-            <parameter key="VerletSteps" value="40" />
+            <parameter key="VerletSteps" value="10" comment="DualSPHysics's CaseDambreak has 40: with density diffusion, 10 holds twice the CFL at the same cost (docs/STABILITY.md)" />
             <parameter key="Kernel" value="1" comment="1 cubic spline, 2 Wendland" />
             <parameter key="ViscoTreatment" value="1" comment="1 artificial" />
             <parameter key="Visco" value="0.1" />
