@@ -40,30 +40,32 @@ FLAP = ('<flap><mkbound value="10" /><waveorder value="1" /><start value="0" /><
         '<phase value="0" /><ramp value="1" /></flap>')
 
 
-def behind(part, dp, paddle_mk):
-    """Fluid particles behind the paddle in one part file, and the part's time."""
+def read_part(part):
+    """Positions, mk, a fluid mask and the time of one part file."""
     with h5py.File(part, "r") as f:
         pos, mk, kind, t = f["pos"][:], f["mk"][:], f["type"][:], float(f.attrs["time"])
         fluid_type = len(f.attrs["counts"]) - 1
+    return pos, mk, kind == fluid_type, t
+
+
+def behind(pos, mk, is_fluid, dp, paddle_mk):
+    """Fluid particles behind the paddle in one part."""
     paddle = pos[mk == paddle_mk]
-    fluid = pos[(kind == fluid_type) & (pos[:, 0] < paddle[:, 0].max() + dp)]
+    fluid = pos[is_fluid & (pos[:, 0] < paddle[:, 0].max() + dp)]
     count = 0
     for x, _, z in fluid:
         level = paddle[np.abs(paddle[:, 2] - z) <= 1.01 * dp]
         if len(level) and x < level[:, 0].max() - 0.5 * dp:
             count += 1
-    return count, t
+    return count
 
 
-def in_bed(part, dp, bed_mk):
+def in_bed(pos, mk, is_fluid, dp, bed_mk):
     """Fluid particles more than dp/4 below the bed's surface (its top row + dp/2, from the bed
-    particles at x 0.5 to 1 m) in one part file."""
-    with h5py.File(part, "r") as f:
-        pos, mk, kind = f["pos"][:], f["mk"][:], f["type"][:]
-        fluid_type = len(f.attrs["counts"]) - 1
+    particles at x 0.5 to 1 m) in one part."""
     bed = pos[(mk == bed_mk) & (pos[:, 0] > 0.5) & (pos[:, 0] < 1.0)]
     surface = bed[:, 2].max() + 0.5 * dp
-    return int(np.sum((kind == fluid_type) & (pos[:, 2] < surface - 0.25 * dp)))
+    return int(np.sum(is_fluid & (pos[:, 2] < surface - 0.25 * dp)))
 
 
 def main():
@@ -107,10 +109,11 @@ def main():
                              f"and {fixed.tolist()}")
         worst, when, bed_worst = 0, 0.0, 0
         for part in parts:
-            n, t = behind(part, a.dp, int(moving[0]))
+            pos, mk, is_fluid, t = read_part(part)  # each part read once for both counts
+            n = behind(pos, mk, is_fluid, a.dp, int(moving[0]))
             if n > worst:
                 worst, when = n, t
-            bed_worst = max(bed_worst, in_bed(part, a.dp, int(fixed[0])))
+            bed_worst = max(bed_worst, in_bed(pos, mk, is_fluid, a.dp, int(fixed[0])))
         excluded = json.loads((run / "run.json").read_text()).get("excluded", {})
         print(f"{paddle}: at most {worst} fluid particles behind the paddle (t {when:.2f} s) and {bed_worst} in the "
               f"bed in {len(parts)} parts; excluded {excluded or 'none'}")

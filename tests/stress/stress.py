@@ -287,6 +287,7 @@ def cmd_cfl_sweep(args, ck: Checks):
     table = []
     default = 0.2
     for name, params, warned in CFL_SETTINGS:
+        tag = name.replace(" ", "_")
         # The setting the solver warns of is held to --verlet-margin (it must be stable at the
         # default and say so); the others to --margin.
         if name == "Symplectic":
@@ -297,7 +298,7 @@ def cmd_cfl_sweep(args, ck: Checks):
             cfls, margin = args.variant_cfl or args.cfl, args.margin
         first = None
         for cfl in cfls:
-            run = run_case(args, f"cfl_{name.replace(' ', '_')}_{cfl:g}", "dambreak", expect_rc=(0, 5),
+            run = run_case(args, f"cfl_{tag}_{cfl:g}", "dambreak", expect_rc=(0, 5),
                            params={**params, "TimeMax": args.tmax, "TimeOut": 0.05},
                            consts={"cflnumber": {"value": cfl}})
             why, vmax = health(run, vbound)
@@ -307,7 +308,7 @@ def cmd_cfl_sweep(args, ck: Checks):
                 first = cfl
             if cfl == cfls[0]:
                 said = VERLET_WARNING in run["log"]
-                ck.check(f"{name.replace(' ', '_')}_warned", said, said == warned,
+                ck.check(f"{tag}_warned", said, said == warned,
                          f"{name}: run.log {'warns' if said else 'does not warn'} of the setting"
                          f" ({'a warning' if warned else 'no warning'} expected)")
         # "Well inside": every swept CFL up to margin x the default is stable, i.e. the first
@@ -315,7 +316,7 @@ def cmd_cfl_sweep(args, ck: Checks):
         need = margin * default
         covered = any(abs(c - need) < 1e-9 for c in cfls) or max(cfls) >= need
         ok = covered and (first is None or first > need + 1e-9)
-        ck.check(f"{name.replace(' ', '_')}_first_unstable", first, ok,
+        ck.check(f"{tag}_first_unstable", first, ok,
                  f"{name}: " + (f"first unstable CFL {first:g} = {first / default:.1f}x the default {default:g}"
                                 if first is not None else f"stable at every CFL up to {max(cfls):g}")
                  + f" (need stable up to {margin:g}x = CFL {need:g}; gencase allows CFL <= 1)")
