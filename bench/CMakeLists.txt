@@ -6,3 +6,7 @@ target_link_libraries(bench_neighbour PRIVATE Breakwater::sph benchmark::benchma
 # Partition quality at any number of (oversubscribed) ranks: bench/partition_scale.sh.
 add_executable(partition_quality partition_quality.cpp)
 target_link_libraries(partition_quality PRIVATE solver_core breakwater_options)
+# One interaction pass over run directories, sizes interleaved in one process:
+# bench_interaction RUNDIR [RUNDIR ...] (bench/interaction_scale.sh runs a ladder).
+add_executable(bench_interaction bench_interaction.cpp)
+target_link_libraries(bench_interaction PRIVATE solver_core benchmark::benchmark breakwater_options)
