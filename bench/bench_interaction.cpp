@@ -17,7 +17,6 @@
 #include <map>
 #include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 #include "case/case_reader.hpp"
@@ -32,36 +31,8 @@ using namespace sph::solver;
 
 namespace {
 
-/// A run directory's particles, read once.
-struct Scene {
-  CaseDef c;
-  ResolvedConstants k;
-  CellGrid grid;
-  ParticleState s;
-};
-
-Scene& scene(const std::string& rundir) {
-  static std::map<std::string, std::unique_ptr<Scene>> read;
-  auto& sc = read[rundir];
-  if (sc) return *sc;
-  sc = std::make_unique<Scene>();
-  const std::filesystem::path dir(rundir);
-  sc->c = read_case_file((dir / "case.xml").string());
-  FluidExtent extent{true, 0, 0};
-  sc->k = resolve_constants(sc->c, extent);
-  Vec3 lower, upper;
-  for (int a = 0; a < 3; ++a) {
-    lower[a] = sc->c.domain.posmin[a].absolute;
-    upper[a] = sc->c.domain.posmax[a].absolute;
-  }
-  if (sc->k.dim == 2) lower.y = upper.y = 0;
-  sc->grid = CellGrid::covering(lower, upper, sc->k.h, sc->k.dim);
-  sc->grid.span = 2;  // cells of h, as the solver
-  sc->s = state_from_arrays(read_particle_file((dir / "initial.h5").string()));
-  return *sc;
-}
-
-/// The particles sorted by a cell list, the loop's arena, the interactor and the derivatives.
+/// A run directory's particles sorted by a cell list as a step sorts them, the loop's arena,
+/// the interactor and the derivatives; made once per run directory.
 struct Pass {
   ParticleState s;
   CellList cells;
@@ -74,14 +45,17 @@ Pass& pass(const std::string& rundir) {
   static std::map<std::string, std::unique_ptr<Pass>> made;
   auto& p = made[rundir];
   if (p) return *p;
-  Scene& sc = scene(rundir);
+  const std::filesystem::path dir(rundir);
+  const CaseDef c = read_case_file((dir / "case.xml").string());
+  FluidExtent extent{true, 0, 0};
+  const ResolvedConstants k = resolve_constants(c, extent);
   p = std::make_unique<Pass>();
-  p->s = sc.s;
-  p->cells.build(sc.grid, p->s.pos, p->s.id);
+  p->s = state_from_arrays(read_particle_file((dir / "initial.h5").string()));
+  p->cells.build(interaction_grid(c, k), p->s.pos, p->s.id);
   p->s.permute(p->cells.order());
-  p->interactor = make_interactor(sc.c, sc.k);
+  p->interactor = make_interactor(c, k);
   p->interactor->share_scratch(p->arena);
-  p->arena.reserve(HotParticles::scratch_bytes(sc.s.size(), false));
+  p->arena.reserve(HotParticles::scratch_bytes(p->s.size(), false));
   p->out.begin_pass(p->s.owned);
   return *p;
 }
@@ -114,7 +88,7 @@ void fluid_targets(benchmark::State& state, const std::string& rundir) {
   Pass& p = pass(rundir);
   std::vector<std::uint32_t> targets;
   for (std::uint32_t k = 0; k < p.s.size(); ++k)
-    if (p.s.type[k] == 3) targets.push_back(k);  // ParticleType fluid
+    if (p.s.type[k] == static_cast<std::uint8_t>(ParticleType::kFluid)) targets.push_back(k);
   InteractionCount count;
   p.out.begin_pass(p.s.owned);
   p.interactor->load(p.s, p.cells, {});

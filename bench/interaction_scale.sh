@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # The interaction pass as the case grows, in one process: DualSPHysics's CaseDambreak geometry at
-# a ladder of dp, a whole pass and the fluid targets alone (bench_interaction), REPS
-# repetitions interleaved
-# at random (a slow spell of the shared machine falls on every size and setting alike). Writes
+# a ladder of dp, a whole pass and the fluid targets alone (bench_interaction), REPS repetitions
+# interleaved at random (a slow spell of the shared machine falls on every size alike). Writes
 # OUT/interaction_scale.csv, one row per size and measurement with the medians: ns per
 # particle, ns per pair within the support, pairs per particle (or per fluid target).
 #   bench/interaction_scale.sh [BUILD_DIR] [REPS] [OUT] [THREADS] [DP ...]

@@ -24,6 +24,7 @@
 #include "io/particle_file.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/exchange.hpp"
+#include "solver/physics/interactor.hpp"
 
 using namespace sph;
 using namespace sph::solver;
@@ -40,14 +41,7 @@ void measure(const std::string& dir, bool header_row) {
   const CaseDef c = read_case_file((std::filesystem::path(dir) / "case.xml").string());
   FluidExtent extent{true, 0, 0};
   const ResolvedConstants k = resolve_constants(c, extent);
-  Vec3 lower, upper;
-  for (int a = 0; a < 3; ++a) {
-    lower[a] = c.domain.posmin[a].absolute;
-    upper[a] = c.domain.posmax[a].absolute;
-  }
-  if (k.dim == 2) lower.y = upper.y = 0;
-  CellGrid grid = CellGrid::covering(lower, upper, k.h, k.dim);
-  grid.span = 2;
+  const CellGrid grid = interaction_grid(c, k);
 
   const std::string initial = (std::filesystem::path(dir) / "initial.h5").string();
   const IoComm io = IoComm::over(MPI_COMM_WORLD);

@@ -116,6 +116,18 @@ PhysicsConstants physics_constants(const CaseDef& c, const ResolvedConstants& k)
   return p;
 }
 
+CellGrid interaction_grid(const CaseDef& c, const ResolvedConstants& k) {
+  Vec3 lower, upper;
+  for (int a = 0; a < 3; ++a) {
+    lower[a] = c.domain.posmin[a].absolute;
+    upper[a] = c.domain.posmax[a].absolute;
+  }
+  if (k.dim == 2) lower.y = upper.y = 0;
+  CellGrid grid = CellGrid::covering(lower, upper, k.h, k.dim);
+  grid.span = 2;
+  return grid;
+}
+
 std::unique_ptr<Interactor> make_interactor(const CaseDef& c, const ResolvedConstants& k) {
   const PhysicsConstants pc = physics_constants(c, k);
   const TaitEos eos{k.rho0, k.b, k.gamma};

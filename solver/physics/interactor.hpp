@@ -50,6 +50,11 @@ class Interactor {
 /// The physics constants of a case, in the loop's precision.
 PhysicsConstants physics_constants(const CaseDef& c, const ResolvedConstants& k);
 
+/// The global grid the interaction loop searches: the case's (resolved) simulation domain in
+/// cells of h with two cells on each side (span 2: 5^dim cells of h hold fewer candidates than
+/// 3^dim cells of 2h); in 2D the x-z plane.
+CellGrid interaction_grid(const CaseDef& c, const ResolvedConstants& k);
+
 /// Chooses the instantiation for the case.
 std::unique_ptr<Interactor> make_interactor(const CaseDef& c, const ResolvedConstants& k);
 

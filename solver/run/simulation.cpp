@@ -146,11 +146,7 @@ void Simulation::load() {
   dt_rule_.dt_fixed = case_.parameters.dt_fixed;
   dt_rule_.dt_min = case_.parameters.dt_min > 0 ? case_.parameters.dt_min
                                                 : case_.parameters.coef_dt_min * constants_.h / pc.cs0;
-  Vec3 lower = domain_[0], upper = domain_[1];
-  if (constants_.dim == 2) lower.y = upper.y = 0;
-  // Cells of h, two on each side: 5^dim cells hold fewer candidates than 3^dim cells of 2h.
-  grid_ = CellGrid::covering(lower, upper, constants_.h, constants_.dim);
-  grid_.span = 2;
+  grid_ = interaction_grid(case_, constants_);
 
   // Each rank reads one slab of rows; the particles then move to the ranks owning their blocks.
   const int algorithm = case_.parameters.step_algorithm;
