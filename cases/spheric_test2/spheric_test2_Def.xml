@@ -56,7 +56,7 @@
             <parameter key="VerletSteps" value="40" />
             <parameter key="Kernel" value="2" comment="1 cubic spline, 2 Wendland" />
             <parameter key="ViscoTreatment" value="1" comment="1 artificial" />
-            <parameter key="Visco" value="0.02" />
+            <parameter key="Visco" value="0.02" comment="closest at H1 of the three models tried at dp 0.02; 0.1 holds the front back, laminar + SPS throws more water into the air (docs/VALIDATION.md)" />
             <parameter key="ViscoBoundFactor" value="1" />
             <parameter key="DensityDT" value="2" comment="Fourtakas" />
             <parameter key="DensityDTvalue" value="0.1" />
