@@ -57,6 +57,11 @@ Comparison with the experiment, over 0 <= t <= --tmax:
   - the fluid particles lost (excluded by the solver, parts/excluded.h5): at most --max-lost of
     them, and which side of the tank they left through.
 
+Fluid inside the walls (mDBC runs only, printed, not a check): in every part, the fluid
+particles inside a wall's volume, the lattice cells of its particles, whose face is the surface
+where mDBC holds the fluid (class WallSide): the first time, the most at once, how many distinct
+particles ever were, and how many of these got past the centres of the wall's first layer.
+
 Writes into OUT: spheric_test2_dp<DP>.csv (every part: t, H1..H4 SPH and experiment, P1 raw and
 filtered, SPH and experiment), spheric_heights.png and spheric_pressure.png. Exits 1 if a check
 fails (thresholds from the arguments), 2 on a failed or missing run.
@@ -247,13 +252,60 @@ def excluded_summary(run_dir: Path):
     return out
 
 
+class WallSide:
+    """Which fluid particles are inside a wall (mDBC runs, whose initial.h5 has the normals;
+    the walls here do not move).
+
+    The boundary particles lie on gencase's lattice, and the wall's volume is the union of their
+    lattice cells (cubes of side dp around them): its face is dp/2 in front of the first layer,
+    the surface where mDBC holds the fluid. A fluid particle is inside when the lattice node
+    nearest to it holds a boundary particle b. It is deep inside when, besides, it is behind b's
+    centre along each axis that b's normal has a component on (one for a face, two or three for
+    b on an edge or a corner), or b is not in the first layer (its normal, twice the distance to
+    the surface, is longer than 2 dp, against dp, 1.41 dp and 1.73 dp on the first layer's
+    faces, edges and corners; or zero: beyond the fluid's reach)."""
+
+    def __init__(self, run_dir: Path, dp: float):
+        with h5py.File(run_dir / "initial.h5", "r") as f:
+            self.ok = "normal" in f
+            if not self.ok:
+                return
+            bound = f["type"][:] != FLUID
+            self.bpos = f["pos"][:][bound].astype(np.float64)
+            self.normal = f["normal"][:][bound].astype(np.float64)
+        self.dp, self.origin = dp, self.bpos.min(axis=0) - dp
+        idx = np.rint((self.bpos - self.origin) / dp).astype(np.int64)
+        self.node = np.full(tuple(idx.max(axis=0) + 2), -1, dtype=np.int64)
+        self.node[idx[:, 0], idx[:, 1], idx[:, 2]] = np.arange(len(idx))
+
+    def inside(self, pos):
+        """(inside, deep): boolean masks over pos, the fluid positions."""
+        pos = pos.astype(np.float64)
+        inside = np.zeros(len(pos), dtype=bool)
+        deep = np.zeros(len(pos), dtype=bool)
+        idx = np.rint((pos - self.origin) / self.dp).astype(np.int64)
+        on_grid = np.all((idx >= 0) & (idx < np.array(self.node.shape)), axis=1)
+        rows = np.flatnonzero(on_grid)
+        j = self.node[idx[rows, 0], idx[rows, 1], idx[rows, 2]]
+        rows, j = rows[j >= 0], j[j >= 0]
+        inside[rows] = True
+        n = self.normal[j]
+        length = np.sqrt((n * n).sum(axis=1))
+        dn = (pos[rows] - self.bpos[j]) * n
+        behind = np.all((dn < 0.0) | (n == 0.0), axis=1)
+        deep[rows] = behind | (length == 0.0) | (length > 2.0 * self.dp)
+        return inside, deep
+
 def measure(run_dir: Path, p_offset: float):
     parts = sorted((run_dir / "parts").glob("part_*.h5"), key=lambda p: int(p.stem[5:]))
     if not parts:
         raise RunError(f"{run_dir}/parts holds no part files")
     with h5py.File(run_dir / "initial.h5", "r") as f:
         n_fluid0 = int(f.attrs["counts"][FLUID])
-    rows, facts = [], {"lost": [], "nonfinite": [], "rho_min": np.inf, "rho_max": -np.inf}
+    rows, facts = [], {"lost": [], "nonfinite": [], "rho_min": np.inf, "rho_max": -np.inf,
+                       "inside_max": (0, 0.0), "inside_ids": set(), "inside_first": None,
+                       "deep_ids": set()}
+    walls = None
     for path in parts:
         with h5py.File(path, "r") as f:
             a = f.attrs
@@ -264,6 +316,18 @@ def measure(run_dir: Path, p_offset: float):
             fl = typ == FLUID
             pos = f["pos"][:][fl]
             rho = f["rho"][:][fl].astype(np.float64)
+            ids = f["id"][:][fl]
+        if walls is None:
+            walls = WallSide(run_dir, dp)
+        if walls.ok:
+            ins, deep = walls.inside(pos)
+            n_in = int(ins.sum())
+            if n_in and facts["inside_first"] is None:
+                facts["inside_first"] = t
+            if n_in > facts["inside_max"][0]:
+                facts["inside_max"] = (n_in, t)
+            facts["inside_ids"].update(ids[ins].tolist())
+            facts["deep_ids"].update(ids[deep].tolist())
         if len(rho) != n_fluid0:
             facts["lost"].append((t, n_fluid0 - len(rho)))
         bad = ~(np.isfinite(rho) & np.all(np.isfinite(pos), axis=1))
@@ -283,6 +347,7 @@ def measure(run_dir: Path, p_offset: float):
         pv = [point_pressure(pos, vol, press, w, h, q) for q in pts]
         rows.append([t] + heights + [x[0] for x in pv] + [x[1] for x in pv] + [len(rho)])
     facts.update(h=h, dp=dp, kernel=kernel, fluid=n_fluid0, b=b, parts=len(parts),
+                 walls_known=walls.ok,
                  p1_point=tuple(float(c) for c in pts[0]))
     arr = np.array(rows)
     names = ["P1"] + [v[0] for v in P1_VARIANTS]
@@ -530,6 +595,14 @@ def main():
         if n_lost > args.max_lost * facts["fluid"]:
             failures.append(f"{n_lost / facts['fluid']:.2%} of the fluid particles lost "
                             f"(allowed {args.max_lost:.1%})")
+    if facts["walls_known"]:
+        n_ids, (n_max, t_max) = len(facts["inside_ids"]), facts["inside_max"]
+        n_deep = len(facts["deep_ids"])
+        print(f"{tag} fluid particles inside the walls (in a boundary particle's lattice cell): "
+              + ("none in any part" if not n_ids else
+                 f"first at t = {facts['inside_first']:.3f} s, at most {n_max} at once (t = "
+                 f"{t_max:.3f} s), {n_ids} distinct ({n_ids / facts['fluid']:.2%} of the fluid), "
+                 f"{n_deep} of them past the centres of the first layer"))
     if facts["nonfinite"]:
         failures.append(f"non-finite fluid positions/densities in parts: {facts['nonfinite'][:5]}")
     print(f"{tag} H4 at t = 0: SPH {r['h4_0'][0]:.3f} m (water volume per area "
