@@ -265,14 +265,15 @@ class WallSide:
     the surface, is longer than 2 dp, against dp, 1.41 dp and 1.73 dp on the first layer's
     faces, edges and corners; or zero: beyond the fluid's reach)."""
 
-    def __init__(self, run_dir: Path, dp: float):
-        with h5py.File(run_dir / "initial.h5", "r") as f:
-            self.ok = "normal" in f
-            if not self.ok:
-                return
-            bound = f["type"][:] != FLUID
-            self.bpos = f["pos"][:][bound].astype(np.float64)
-            self.normal = f["normal"][:][bound].astype(np.float64)
+    def __init__(self, initial: h5py.File):
+        """initial: the run's open initial.h5."""
+        self.ok = "normal" in initial
+        if not self.ok:
+            return
+        dp = float(initial.attrs["dp"])
+        bound = initial["type"][:] != FLUID
+        self.bpos = initial["pos"][:][bound].astype(np.float64)
+        self.normal = initial["normal"][:][bound].astype(np.float64)
         self.dp, self.origin = dp, self.bpos.min(axis=0) - dp
         idx = np.rint((self.bpos - self.origin) / dp).astype(np.int64)
         self.node = np.full(tuple(idx.max(axis=0) + 2), -1, dtype=np.int64)
@@ -292,8 +293,8 @@ class WallSide:
         n = self.normal[j]
         length = np.sqrt((n * n).sum(axis=1))
         dn = (pos[rows] - self.bpos[j]) * n
-        behind = np.all((dn < 0.0) | (n == 0.0), axis=1)
-        deep[rows] = behind | (length == 0.0) | (length > 2.0 * self.dp)
+        behind = np.all((dn < 0.0) | (n == 0.0), axis=1)   # true for a zero normal too
+        deep[rows] = behind | (length > 2.0 * self.dp)
         return inside, deep
 
 def measure(run_dir: Path, p_offset: float):
@@ -302,10 +303,10 @@ def measure(run_dir: Path, p_offset: float):
         raise RunError(f"{run_dir}/parts holds no part files")
     with h5py.File(run_dir / "initial.h5", "r") as f:
         n_fluid0 = int(f.attrs["counts"][FLUID])
+        walls = WallSide(f)
     rows, facts = [], {"lost": [], "nonfinite": [], "rho_min": np.inf, "rho_max": -np.inf,
                        "inside_max": (0, 0.0), "inside_ids": set(), "inside_first": None,
                        "deep_ids": set()}
-    walls = None
     for path in parts:
         with h5py.File(path, "r") as f:
             a = f.attrs
@@ -317,8 +318,6 @@ def measure(run_dir: Path, p_offset: float):
             pos = f["pos"][:][fl]
             rho = f["rho"][:][fl].astype(np.float64)
             ids = f["id"][:][fl]
-        if walls is None:
-            walls = WallSide(run_dir, dp)
         if walls.ok:
             ins, deep = walls.inside(pos)
             n_in = int(ins.sum())
