@@ -3,7 +3,9 @@ add_subdirectory(motion)  # solver_motion: prescribed motion, wave paddles, damp
 add_library(solver_core STATIC
   state/particle_state.cpp
   physics/interactor.cpp
+  physics/interactor_shift.cpp
   physics/mdbc.cpp
+  physics/shifting.cpp
   integrate/integrators.cpp
   run/simulation.cpp
   # parallel: decomposition (Zoltan HSFC), migration, halo, redistribution by id

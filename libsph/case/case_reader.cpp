@@ -240,6 +240,13 @@ CaseDef read_case(const XmlDoc& doc) {
   const XmlElement* execution = optional_child(doc, root, "execution");
   const XmlElement* params = execution ? optional_child(doc, execution, "parameters") : nullptr;
   c.parameters = read_parameters(doc, params);
+  if (c.parameters.shifting != 0 && c.parameters.shift_tfs >= c.dim()) {
+    // The free-surface scale (div r - TFS) / (dim - TFS) needs TFS below the bulk's div r = dim.
+    doc.fail(params, "ShiftTFS = " + format_double(c.parameters.shift_tfs) + " is not below the dimension (" +
+                         std::to_string(c.dim()) + "), the divergence of position inside the fluid: no particle would shift",
+             "use 0 (no free-surface detection) or a value below " + std::to_string(c.dim()) +
+                 " (usually 1.5 in 2D, 2.75 in 3D)");
+  }
   c.domain = read_domain(doc, params ? optional_child(doc, params, "simulationdomain") : nullptr);
   return c;
 }

@@ -54,13 +54,9 @@ const std::map<std::string, Setter>& table() {
       {"DensityDT", {[](auto& d, auto e, P& p) { p.density_dt = choice(d, e, 0, 3); }}},
       {"DensityDTvalue",
        {[](auto& d, auto e, P& p) { p.density_dt_value = positive(d, e, true); }}},
-      {"Shifting",
-       {[](auto& d, auto e, P& p) {
-         p.shifting = choice(d, e, 0, 3);
-         if (p.shifting != 0) not_yet(d, e, "particle shifting (Shifting " + std::to_string(p.shifting) + ")");
-       }}},
+      {"Shifting", {[](auto& d, auto e, P& p) { p.shifting = choice(d, e, 0, 3); }}},
       {"ShiftCoef", {[](auto& d, auto e, P& p) { p.shift_coef = number(d, e); }}},
-      {"ShiftTFS", {[](auto& d, auto e, P& p) { p.shift_tfs = number(d, e); }}},
+      {"ShiftTFS", {[](auto& d, auto e, P& p) { p.shift_tfs = positive(d, e, true); }}},
       {"CoefDtMin", {[](auto& d, auto e, P& p) { p.coef_dt_min = positive(d, e, false); }}},
       {"DtIni", {[](auto& d, auto e, P& p) { p.dt_ini = positive(d, e, true); }}},
       {"DtMin", {[](auto& d, auto e, P& p) { p.dt_min = positive(d, e, true); }}},
@@ -139,6 +135,12 @@ Parameters read_parameters(const XmlDoc& doc, const XmlElement* parameters) {
   }
   if (p.rhop_out_min >= p.rhop_out_max) {
     doc.fail(parameters, "RhopOutMin must be below RhopOutMax", "e.g. 700 and 1300 for water");
+  }
+  if (p.shifting != 0 && p.shift_coef >= 0) {
+    doc.fail(parameters, "ShiftCoef = " + format_double(p.shift_coef) +
+                             (seen.count("ShiftCoef") ? " (line " + std::to_string(seen["ShiftCoef"]) + ")" : "") +
+                             " would move particles towards their neighbours (shifting needs a negative coefficient)",
+             "use a negative ShiftCoef, usually -2, or set Shifting to 0");
   }
   if (p.no_penetration == 1 && p.boundary != 2) {
     doc.fail(parameters, "NoPenetration 1 (line " + std::to_string(seen["NoPenetration"]) +

@@ -16,9 +16,9 @@ struct Parameters {
   double visco_bound_factor = 1;
   int density_dt = 0;       ///< 0 none, 1 Molteni, 2 Fourtakas, 3 Fourtakas full
   double density_dt_value = 0.1;
-  int shifting = 0;
-  double shift_coef = -2;
-  double shift_tfs = 0;
+  int shifting = 0;         ///< 0 none, 1 no shift near boundaries, 2 none near fixed ones, 3 full
+  double shift_coef = -2;   ///< A in dr = A h |v| dt grad C (negative)
+  double shift_tfs = 0;     ///< free-surface threshold on div r (0: no detection)
   double coef_dt_min = 0.05;
   double dt_ini = 0;        ///< 0: computed from h / cs
   double dt_min = 0;        ///< 0: coef_dt_min * h / cs

@@ -22,6 +22,7 @@ void allocate_history(ParticleState& s, int step_algorithm) {
 
 void symplectic_predictor(ParticleState& s, const Derivatives& d, double dt, float rho0) {
   const std::int64_t n = static_cast<std::int64_t>(s.owned);
+  const float* shift = d.with_shift ? d.shift.data() : nullptr;
   const double half = 0.5 * dt;
   const float halff = static_cast<float>(half);
 #pragma omp parallel for schedule(static)
@@ -39,7 +40,7 @@ void symplectic_predictor(ParticleState& s, const Derivatives& d, double dt, flo
     }
     s.rho[r] = rho;
     for (int c = 0; c < 3; ++c) {
-      s.pos[3 * r + c] += half * s.vel[3 * r + c];
+      s.pos[3 * r + c] += half * s.vel[3 * r + c] + (shift ? static_cast<double>(shift[4 * r + c]) : 0.0);
       s.vel[3 * r + c] += halff * d.ace[3 * r + c];
     }
   }
@@ -47,6 +48,7 @@ void symplectic_predictor(ParticleState& s, const Derivatives& d, double dt, flo
 
 void symplectic_corrector(ParticleState& s, const Derivatives& d, double dt, float rho0) {
   const std::int64_t n = static_cast<std::int64_t>(s.owned);
+  const float* shift = d.with_shift ? d.shift.data() : nullptr;
   const float dtf = static_cast<float>(dt);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -61,7 +63,8 @@ void symplectic_corrector(ParticleState& s, const Derivatives& d, double dt, flo
     for (int c = 0; c < 3; ++c) {
       const float v_new = s.vel_prev[3 * r + c] + dtf * d.ace[3 * r + c];
       s.pos[3 * r + c] = s.pos_prev[3 * r + c] +
-                         0.5 * dt * (static_cast<double>(v_new) + static_cast<double>(s.vel_prev[3 * r + c]));
+                         0.5 * dt * (static_cast<double>(v_new) + static_cast<double>(s.vel_prev[3 * r + c])) +
+                         (shift ? static_cast<double>(shift[4 * r + c]) : 0.0);
       s.vel[3 * r + c] = v_new;
     }
   }
@@ -71,6 +74,7 @@ void verlet_step(ParticleState& s, const Derivatives& d, double dt, bool euler, 
   const std::int64_t n = static_cast<std::int64_t>(s.owned);
   const float dtf = static_cast<float>(dt);
   const float step = euler ? dtf : 2.0f * dtf;
+  const float* shift = d.with_shift ? d.shift.data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     const std::size_t r = static_cast<std::size_t>(i);
@@ -86,7 +90,8 @@ void verlet_step(ParticleState& s, const Derivatives& d, double dt, bool euler, 
       const float v = s.vel[3 * r + c];
       const float a = d.ace[3 * r + c];
       const float v_base = euler ? v : s.vel_prev[3 * r + c];
-      s.pos[3 * r + c] += dt * static_cast<double>(v) + 0.5 * dt * dt * static_cast<double>(a);
+      s.pos[3 * r + c] += dt * static_cast<double>(v) + 0.5 * dt * dt * static_cast<double>(a) +
+                          (shift ? static_cast<double>(shift[4 * r + c]) : 0.0);
       s.vel_prev[3 * r + c] = v;
       s.vel[3 * r + c] = v_base + step * a;
     }

@@ -1,6 +1,8 @@
 #pragma once
 // Time integration of the owned rows (boundary particles: density only, positions fixed;
-// their density is kept >= rho0, as DualSPHysics does for dynamic boundaries).
+// their density is kept >= rho0, as DualSPHysics does for dynamic boundaries). With shifting
+// (Derivatives::with_shift) each fluid position also moves by the displacement that
+// shifting_displacement() left in Derivatives::shift, as in DualSPHysics.
 
 #include <cstdint>
 #include <string>

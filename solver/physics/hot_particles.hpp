@@ -24,10 +24,14 @@ struct HotParticles {
   std::span<float> bound;       ///< 1 boundary, 0 fluid (the mass and 1 - bound follow from it)
   /// SPS viscosity only: tau / rho per component (xx xy xz yy yz zz), from ParticleState::tau.
   std::span<float> tau[6];
+  /// Shifting only: 1 where a particle in the support stops a fluid particle's shift (any
+  /// boundary particle with Shifting 1, a fixed one with Shifting 2, none with Shifting 3).
+  std::span<float> shift_block;
 
-  /// Arena bytes fill() (and fill_tau() with SPS) take for n rows, alignment included.
-  static std::size_t scratch_bytes(std::size_t n, bool sps) {
-    const std::size_t arrays = sps ? 16 : 10;
+  /// Arena bytes fill() (and fill_tau() with SPS, fill_shift() with shifting) take for n
+  /// rows, alignment included.
+  static std::size_t scratch_bytes(std::size_t n, bool sps, bool shift = false) {
+    const std::size_t arrays = 10 + (sps ? 6 : 0) + (shift ? 1 : 0);
     const std::size_t a = ScratchArena::kAlignment;
     return arrays * ((4 * n + a - 1) / a * a);
   }
@@ -42,6 +46,22 @@ struct HotParticles {
       const std::size_t k = static_cast<std::size_t>(i);
       const std::size_t r = gather ? gather[k] : k;
       for (int c = 0; c < 6; ++c) tau[c][k] = s.tau[6 * r + c];
+    }
+  }
+
+  /// Sets shift_block for the same n rows (after fill, with the same row_of) for `mode`
+  /// (Parameters::shifting, 1 to 3).
+  void fill_shift(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, int mode,
+                  ScratchArena& scratch) {
+    const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
+    shift_block = scratch.take<float>(n);
+    const std::int64_t count = static_cast<std::int64_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < count; ++i) {
+      const std::size_t k = static_cast<std::size_t>(i);
+      const std::uint8_t t = s.type[gather ? gather[k] : k];
+      const bool blocks = (mode == 1 && t != 3) || (mode == 2 && t == 0);  // ParticleType codes
+      shift_block[k] = blocks ? 1.0f : 0.0f;
     }
   }
 

@@ -7,7 +7,8 @@
 //   dv_a/dt   = -sum_b m_b (P_a + P_b) / (rho_a rho_b) grad_a W_ab + viscosity + g     (momentum)
 // with grad_a W_ab = f(r) r_ab. Boundary particles (dynamic boundary condition, Crespo et al.
 // 2007) obey continuity with the fluid around them and keep their positions;
-// boundary-boundary pairs do not interact.
+// boundary-boundary pairs do not interact. With shifting (Shift) each fluid particle also sums
+// grad C and div r for its shift (solver/physics/shifting.hpp) into Derivatives::shift.
 //
 // Speed: for each particle a first pass over its contiguous neighbour ranges keeps the
 // candidates within the support (about a quarter of the 5^dim cells of h in 3D) with their
@@ -126,7 +127,7 @@ inline std::size_t compact_within(std::size_t lo, std::size_t hi, float xa, floa
 
 /// Computes the derivatives of the targets of `rows`/// Computes the derivatives of the targets of `rows` into their state rows of `out` (which
 /// must hold them) and raises out.max_ace / out.max_visc.
-template <int Dim, class Kernel, class Viscosity, class Diffusion>
+template <int Dim, class Kernel, class Viscosity, class Diffusion, bool Shift = false>
 void interact(const HotParticles& hp, const CellList& cells, const PassRows& rows,
               const Kernel& kernel, const PhysicsConstants& c, Derivatives& out,
               InteractionCount* count = nullptr) {
@@ -157,6 +158,9 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const float* __restrict t3 = Viscosity::kSps ? hp.tau[3].data() : nullptr;
   const float* __restrict t4 = Viscosity::kSps ? hp.tau[4].data() : nullptr;
   const float* __restrict t5 = Viscosity::kSps ? hp.tau[5].data() : nullptr;
+  // Shifting: which neighbours stop a particle's shift, and the sums' destination.
+  const float* __restrict shift_block = Shift ? hp.shift_block.data() : nullptr;
+  float* const shift_out = Shift ? out.shift.data() : nullptr;
   const auto cell_of = cells.cell_of_sorted();
   std::uint32_t* const cost = out.track_cost ? out.candidates.data() : nullptr;
   float max_ace = 0, max_visc = -std::numeric_limits<float>::max();
@@ -228,7 +232,8 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         ace[0] = ace[1] = ace[2] = 0;
         continue;
       }
-#pragma omp simd reduction(+ : ax, ay, az, drho, g0, g1, g2, g3, g4, g5) reduction(max : visc)
+      float sgx = 0, sgy = 0, sgz = 0, sdiv = 0, sblock = 0;  // shifting
+#pragma omp simd reduction(+ : ax, ay, az, drho, g0, g1, g2, g3, g4, g5, sgx, sgy, sgz, sdiv) reduction(max : visc, sblock)
       for (std::size_t j = 0; j < k; ++j) {
         const std::uint32_t b = nb[j];
         const float dx = bdx[j], dz = bdz[j];
@@ -270,6 +275,15 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           g4 += uy * frz + uz * fry;
           g5 += uz * frz;
         }
+        if constexpr (Shift) {
+          // grad C and div r (Lind et al. 2012): volume m_b / rho_b times grad_a W_ab = f r_ab.
+          const float vf = m * inv_rho_b * f;
+          sgx += vf * dx;
+          sgy += vf * dy;
+          sgz += vf * dz;
+          sdiv -= vf * r2;
+          sblock = std::max(sblock, shift_block[b]);
+        }
         visc = std::max(visc, dot * inv_r2_eta2);
       }
       out.drho[row] = drho;
@@ -279,6 +293,13 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       ace[2] = az + c.gravity[2];
       max_ace = std::max(max_ace, std::sqrt(ace[0] * ace[0] + ace[1] * ace[1] + ace[2] * ace[2]));
       max_visc = std::max(max_visc, visc);
+      if constexpr (Shift) {
+        float* sh = shift_out + 4 * row;
+        sh[0] = sgx;
+        sh[1] = Dim == 3 ? sgy : 0.0f;
+        sh[2] = sgz;
+        sh[3] = sblock != 0.0f ? Derivatives::kShiftBlocked : sdiv;
+      }
       if constexpr (Viscosity::kSps) {
         const float grad[6] = {g0, g1, g2, g3, g4, g5};
         viscosity.stress(grad, rho_a, out.tau.data() + 6 * row);  // boundary rows keep tau 0

@@ -215,6 +215,14 @@ void Simulation::load() {
   partition();
   figures_.migrated_out += migrate(state_, *decomposition_, comm_).sent;
   if (!options_.restart) allocate_history(state_, algorithm);
+  // Shifting: the sums of each pass (no state between steps, so nothing to checkpoint).
+  shifting_ = case_.parameters.shifting != 0;
+  derivatives_.with_shift = shifting_;
+  shift_settings_.dim = constants_.dim;
+  shift_settings_.coef = case_.parameters.shift_coef;
+  shift_settings_.tfs = case_.parameters.shift_tfs;
+  shift_settings_.h = constants_.h;
+  shift_settings_.max_distance = 0.1 * constants_.dp;
   // Laminar + SPS viscosity: the stress of the last pass, zero before the first one.
   const bool sps = case_.parameters.visco_treatment == 2;
   derivatives_.with_tau = sps;
@@ -233,7 +241,7 @@ void Simulation::load() {
 
   // The step's largest phase is the pass (the loop's arrays); the sort and the output take
   // less. Under MPI the halo rows add to it, and the arena grows in the first step.
-  scratch_.reserve(HotParticles::scratch_bytes(state_.owned, sps));
+  scratch_.reserve(HotParticles::scratch_bytes(state_.owned, sps, shifting_));
 
   // Prescribed motion and wave paddles (pure functions of time: nothing to checkpoint), damping.
   MotionOptions mo;
@@ -456,16 +464,19 @@ double Simulation::step() {
   if (clamped) ++dt_clamped_;
   t.restart();
   if (case_.parameters.step_algorithm == 2) {
+    if (shifting_) shift_capped_ += shifting_displacement(state_, derivatives_, 0.5 * dt, shift_settings_);
     symplectic_predictor(state_, derivatives_, dt, rho0);
     move_boundaries(time_, time_ + 0.5 * dt);
     figures_.compute_seconds += t.seconds();
     pass(false);
     keep_sps_stress();
     t.restart();
+    if (shifting_) shift_capped_ += shifting_displacement(state_, derivatives_, dt, shift_settings_);
     symplectic_corrector(state_, derivatives_, dt, rho0);
     move_boundaries(time_ + 0.5 * dt, time_ + dt);
   } else {
     const bool euler = (verlet_counter_ + 1) % case_.parameters.verlet_steps == 0;
+    if (shifting_) shift_capped_ += shifting_displacement(state_, derivatives_, dt, shift_settings_);
     verlet_step(state_, derivatives_, dt, euler, rho0);
     move_boundaries(time_, time_ + dt);
     verlet_counter_ = euler ? 0 : verlet_counter_ + 1;
@@ -678,6 +689,12 @@ RunResult Simulation::run() {
              interactor_->viscosity_name.c_str(), case_.parameters.visco, interactor_->diffusion_name.c_str(),
              case_.parameters.density_dt_value, case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet",
              mdbc_ ? "mDBC" : "DBC"));
+  if (shifting_) {
+    static const char* const kModes[] = {"", "none near boundaries", "none near fixed boundaries", "full"};
+    say(format("Shifting %d (%s): ShiftCoef %g, ShiftTFS %g%s", case_.parameters.shifting,
+               kModes[case_.parameters.shifting], shift_settings_.coef, shift_settings_.tfs,
+               shift_settings_.tfs > 0 ? "" : " (no free-surface detection)"));
+  }
   say(format("h %.6g, cs0 %.6g, dt_min %.3g, TimeMax %g, TimeOut %g", constants_.h, dt_rule_.cs0, dt_rule_.dt_min,
              time_max_, time_out_));
   if (ranks_ > 1) {
@@ -777,8 +794,9 @@ RunResult Simulation::run() {
   MPI_Allreduce(MPI_IN_PLACE, &pairs, 1, MPI_UINT64_T, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, hidden, 2, MPI_UINT64_T, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, &peak, 1, MPI_UINT64_T, MPI_SUM, comm_);
-  std::uint64_t no_pen = no_penetration_changed_;
+  std::uint64_t no_pen = no_penetration_changed_, capped = shift_capped_;
   MPI_Allreduce(MPI_IN_PLACE, &no_pen, 1, MPI_UINT64_T, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, &capped, 1, MPI_UINT64_T, MPI_SUM, comm_);
   if (rank_ == 0) {
     RunSummary summary;
     summary.particles = particles_at_start;
@@ -794,6 +812,8 @@ RunResult Simulation::run() {
     for (const ExcludedParticle& e : excluded_) ++summary.excluded[exclusion_reason_name(e.reason)];
     summary.dt_clamped = dt_clamped_;
     summary.no_penetration = no_pen;
+    summary.shifting = case_.parameters.shifting;
+    summary.shift_capped = capped;
     summary.exit_reason = reason;
     summary.kernel = interactor_->kernel_name;
     summary.viscosity = interactor_->viscosity_name;

@@ -24,6 +24,7 @@
 #include "solver/parallel/exchange.hpp"
 #include "solver/physics/interactor.hpp"
 #include "solver/physics/mdbc.hpp"
+#include "solver/physics/shifting.hpp"
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
@@ -118,6 +119,9 @@ class Simulation {
   MdbcSettings mdbc_settings_;
   bool no_penetration_ = false;   ///< NoPenetration 1 (with mDBC)
   std::uint64_t no_penetration_changed_ = 0;  ///< fluid particle-steps it changed, this rank
+  bool shifting_ = false;         ///< Shifting 1 to 3
+  ShiftSettings shift_settings_;
+  std::uint64_t shift_capped_ = 0;  ///< fluid particle-moves capped at 0.1 dp, this rank
   CellList cells_;                ///< owned rows (the state is sorted by it)
   CellList merged_;               ///< owned and halo rows, for border particles
   std::vector<std::uint32_t> row_of_sorted_, border_targets_, merged_rows_;

@@ -101,6 +101,14 @@ struct Derivatives {
   /// 6 per row (ParticleState::tau), for the next pass.
   bool with_tau = false;
   std::vector<float> tau;
+  /// With shifting (with_shift), 4 per row for fluid rows: the concentration gradient
+  /// grad C = sum_b (m_b / rho_b) grad_a W_ab (x y z) and the divergence of position
+  /// div r = -sum_b (m_b / rho_b) r_ab . grad_a W_ab, or kShiftBlocked in its place where a
+  /// neighbour stops the shift (Parameters::shifting 1 and 2); zero for boundary rows.
+  /// shifting_displacement() turns the first three into the row's displacement.
+  static constexpr float kShiftBlocked = -1.0f;
+  bool with_shift = false;
+  std::vector<float> shift;
   void resize(std::uint64_t n) {
     ace.assign(3 * n, 0.0f);
     drho.assign(n, 0.0f);
@@ -110,6 +118,7 @@ struct Derivatives {
     resize(n);
     if (track_cost) candidates.assign(n, 0);
     if (with_tau) tau.assign(6 * n, 0.0f);
+    if (with_shift) shift.assign(4 * n, 0.0f);
     max_ace = 0;
     max_visc = 0;
   }

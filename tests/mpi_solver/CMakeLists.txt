@@ -38,6 +38,8 @@ mpi_restart_test(mpi_solver_restart_mdbc_2_to_3 dambreak2d_mdbc_mpi_Def.xml rest
 mpi_restart_test(mpi_solver_restart_2_to_3 dambreak2d_mpi_Def.xml restart 2 3 0.1)
 # Laminar + SPS viscosity: the stress is state (halo, migration, checkpoint).
 mpi_ranks_test(mpi_solver_ranks_sps dambreak2d_sps_mpi_Def.xml ranks_sps "2 3" 1.01 5)
+# Particle shifting: its sums run over the halo's fluid and walls (Shifting 3).
+mpi_ranks_test(mpi_solver_ranks_shift dambreak2d_shift_mpi_Def.xml ranks_shift "2 3" 1.01 5)
 mpi_restart_test(mpi_solver_restart_sps_2_to_3 dambreak2d_sps_mpi_Def.xml restart_sps 2 3 0.1)
 add_test(NAME mpi_solver_rank_failure
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_rank_failure.sh ${mpi_tools}

@@ -103,10 +103,29 @@ TEST(CaseErrors, ParameterOutOfRange) {
   expect_error(t.str(), 0, "out of range");
 }
 
-TEST(CaseErrors, ShiftingIsNotSupportedYet) {
+TEST(CaseErrors, ShiftingIsRead) {
   test::CaseText t;
-  t.parameters += "\n<parameter key=\"Shifting\" value=\"2\"/>";
-  expect_error(t.str(), 0, "not supported yet");
+  t.parameters += R"(<parameter key="Shifting" value="2"/><parameter key="ShiftCoef" value="-2"/>
+                     <parameter key="ShiftTFS" value="1.5"/>)";
+  const CaseDef c = read_case(XmlDoc::parse(t.str(), "ok.xml"));
+  EXPECT_EQ(c.parameters.shifting, 2);
+  EXPECT_EQ(c.parameters.shift_coef, -2);
+  EXPECT_EQ(c.parameters.shift_tfs, 1.5);
+}
+
+TEST(CaseErrors, ShiftingWithAPositiveCoefficient) {
+  test::CaseText t;
+  t.parameters += R"(<parameter key="Shifting" value="3"/><parameter key="ShiftCoef" value="2"/>)";
+  expect_error(t.str(), 0, "negative coefficient");
+}
+
+TEST(CaseErrors, ShiftingThresholdAtTheDimension) {
+  test::CaseText t;  // 2D
+  t.parameters += R"(<parameter key="Shifting" value="1"/><parameter key="ShiftTFS" value="2"/>)";
+  expect_error(t.str(), 0, "not below the dimension (2)");
+  test::CaseText u;
+  u.parameters += R"(<parameter key="Shifting" value="1"/><parameter key="ShiftTFS" value="-1"/>)";
+  expect_error(u.str(), 0, "must be zero or positive");
 }
 
 TEST(CaseErrors, ShiftingZeroIsAccepted) {

@@ -114,6 +114,25 @@ TEST(SolverRuns, SpsViscositySameBitsForOneAndTwoThreadsAndAcrossARestart) {
   EXPECT_THROW(test::solve(laminar, 0.08, 0.02, 1, true), IoError);
 }
 
+TEST(SolverRuns, ShiftingSameBitsForOneAndTwoThreadsAndAcrossARestart) {
+  // Shifting 3 with free-surface detection (Symplectic), and Shifting 1 under Verlet.
+  const std::string dir = test::fresh_dir("solver_shifting");
+  const std::string shift3 = std::string(kParams) + R"(<parameter key="Shifting" value="3"/><parameter key="ShiftTFS" value="1.5"/>)";
+  const std::string one = expect_same_bits_for_threads_and_restart(dir + "/full", test::column_case(0.02, 0.4, 0.6, shift3));
+  std::string verlet = kParams;
+  verlet.replace(verlet.find(R"(value="2"/>)"), 11, R"(value="1"/>)");  // StepAlgorithm 1
+  expect_same_bits_for_threads_and_restart(dir + "/verlet",
+                                           test::column_case(0.02, 0.4, 0.6, verlet + R"(<parameter key="Shifting" value="1"/>)"));
+  // It acts: without it the particles end elsewhere.
+  const std::string plain = test::make_run(dir + "/plain", test::column_case(0.02, 0.4, 0.6, kParams));
+  const auto run = test::solve(plain, 0.06, 0.02, 1);
+  const ParticleArrays a = read_particle_file(test::part_path(one, 3));
+  const ParticleArrays b = read_particle_file(test::part_path(plain, 3));
+  ASSERT_EQ(a.id, b.id);
+  EXPECT_NE(a.pos, b.pos);
+  EXPECT_GT(run.steps, 10);
+}
+
 TEST(SolverRuns, ParticlesLeavingTheDomainAreExcludedWithTheirReason) {
   // Water with no floor under it falls out of the bottom of the domain.
   const std::string dir = test::fresh_dir("solver_exclusion");
