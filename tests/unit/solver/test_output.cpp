@@ -912,6 +912,8 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
   s.excluded = {{"out of domain", 3}, {"not finite", 1}};
   s.dt_clamped = 2;
   s.no_penetration = (std::uint64_t{1} << 40) + 5;
+  s.shifting = 3;
+  s.shift_capped = (std::uint64_t{1} << 41) + 9;
   s.exit_reason = "unstable: \"rho\" \\ NaN\nat\tparticle 7 \x01";
   s.kernel = "wendland";
   s.viscosity = "artificial";
@@ -952,6 +954,8 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
                                          "excluded",
                                          "dt_clamped",
                                          "no_penetration",
+                                         "shifting",
+                                         "shift_capped",
                                          "exit_reason",
                                          "kernel",
                                          "viscosity",
@@ -963,6 +967,8 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
   EXPECT_EQ(j.order, keys);
   EXPECT_EQ(j.members.at("rebalances").text, "3");
   EXPECT_EQ(j.members.at("no_penetration").text, "1099511627781");
+  EXPECT_EQ(j.members.at("shifting").text, "3");
+  EXPECT_EQ(j.members.at("shift_capped").text, "2199023255561");
   EXPECT_EQ(std::strtod(j.members.at("halo_passes_hidden").text.c_str(), nullptr), 0.75);
   const Json& ranks = j.members.at("per_rank");
   ASSERT_EQ(ranks.kind, Json::kArray);
