@@ -159,6 +159,7 @@ std::string run_json_text(const RunSummary& s) {
   field("dt_clamped", json_integer(s.dt_clamped));
   field("no_penetration", json_integer(s.no_penetration));
   field("shifting", json_integer(s.shifting));
+  field("shift_moved", json_integer(s.shift_moved));
   field("shift_capped", json_integer(s.shift_capped));
   field("exit_reason", json_string(s.exit_reason));
   field("kernel", json_string(s.kernel));

@@ -55,7 +55,8 @@ struct RunSummary {
   std::uint64_t dt_clamped = 0;
   std::uint64_t no_penetration = 0;  ///< NoPenetration: fluid particle-steps whose velocity it changed
   int shifting = 0;                  ///< Parameters::shifting
-  std::uint64_t shift_capped = 0;    ///< shifting: fluid particle-moves capped at 0.1 dp
+  std::uint64_t shift_moved = 0;     ///< shifting: fluid particle-moves with a displacement
+  std::uint64_t shift_capped = 0;    ///< shifting: of those, the ones capped at 0.1 dp
   std::string exit_reason;  ///< "finished", "parts out limit", "unstable: ...", "signal"
   std::string kernel, viscosity, density_diffusion, integrator;
   int rebalances = 0;

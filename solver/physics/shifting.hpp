@@ -27,10 +27,14 @@ struct ShiftSettings {
   double max_distance = 0;    ///< 0.1 dp
 };
 
+/// How many rows one call moved, and how many of them it capped at max_distance.
+struct ShiftCount {
+  std::uint64_t moved = 0, capped = 0;
+};
+
 /// Turns the shifting sums the last pass left in d.shift (Derivatives::shift) into each owned
 /// fluid row's displacement over dt (x y z in the row's first three entries; the fourth, div r,
-/// is kept), from the row's present velocity. Boundary rows get zero. Returns the number of
-/// fluid rows whose displacement was capped at max_distance.
-std::uint64_t shifting_displacement(const ParticleState& s, Derivatives& d, double dt, const ShiftSettings& k);
+/// is kept), from the row's present velocity. Boundary rows get zero.
+ShiftCount shifting_displacement(const ParticleState& s, Derivatives& d, double dt, const ShiftSettings& k);
 
 }  // namespace sph::solver

@@ -464,26 +464,27 @@ double Simulation::step() {
   if (clamped) ++dt_clamped_;
   t.restart();
   if (case_.parameters.step_algorithm == 2) {
-    if (shifting_) shift_capped_ += shifting_displacement(state_, derivatives_, 0.5 * dt, shift_settings_);
+    if (shifting_) count_shift(shifting_displacement(state_, derivatives_, 0.5 * dt, shift_settings_));
     symplectic_predictor(state_, derivatives_, dt, rho0);
     move_boundaries(time_, time_ + 0.5 * dt);
     figures_.compute_seconds += t.seconds();
     pass(false);
     keep_sps_stress();
     t.restart();
-    if (shifting_) shift_capped_ += shifting_displacement(state_, derivatives_, dt, shift_settings_);
+    if (shifting_) count_shift(shifting_displacement(state_, derivatives_, dt, shift_settings_));
     symplectic_corrector(state_, derivatives_, dt, rho0);
     move_boundaries(time_ + 0.5 * dt, time_ + dt);
   } else {
     const bool euler = (verlet_counter_ + 1) % case_.parameters.verlet_steps == 0;
-    if (shifting_) shift_capped_ += shifting_displacement(state_, derivatives_, dt, shift_settings_);
+    if (shifting_) count_shift(shifting_displacement(state_, derivatives_, dt, shift_settings_));
     verlet_step(state_, derivatives_, dt, euler, rho0);
     move_boundaries(time_, time_ + dt);
     verlet_counter_ = euler ? 0 : verlet_counter_ + 1;
   }
   if (!damping_.empty()) damping_.apply(state_.pos, state_.vel, state_.type, state_.owned, dt);
   state_.drop_halo();
-  // The loop's arrays (40 B a particle, 64 with SPS) go back to the arena until the next pass
+  // The loop's arrays (40 B a particle, 64 with SPS, 4 more with shifting, whose 16 B of sums
+  // per particle live in derivatives_ through the step) go back to the arena until the next pass
   // loads them: the next sort's and the output's scratch take the same memory, so those do
   // not add to the peak.
   interactor_->release();
@@ -794,9 +795,9 @@ RunResult Simulation::run() {
   MPI_Allreduce(MPI_IN_PLACE, &pairs, 1, MPI_UINT64_T, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, hidden, 2, MPI_UINT64_T, MPI_SUM, comm_);
   MPI_Allreduce(MPI_IN_PLACE, &peak, 1, MPI_UINT64_T, MPI_SUM, comm_);
-  std::uint64_t no_pen = no_penetration_changed_, capped = shift_capped_;
+  std::uint64_t no_pen = no_penetration_changed_, shift[2] = {shift_count_.moved, shift_count_.capped};
   MPI_Allreduce(MPI_IN_PLACE, &no_pen, 1, MPI_UINT64_T, MPI_SUM, comm_);
-  MPI_Allreduce(MPI_IN_PLACE, &capped, 1, MPI_UINT64_T, MPI_SUM, comm_);
+  MPI_Allreduce(MPI_IN_PLACE, shift, 2, MPI_UINT64_T, MPI_SUM, comm_);
   if (rank_ == 0) {
     RunSummary summary;
     summary.particles = particles_at_start;
@@ -813,7 +814,8 @@ RunResult Simulation::run() {
     summary.dt_clamped = dt_clamped_;
     summary.no_penetration = no_pen;
     summary.shifting = case_.parameters.shifting;
-    summary.shift_capped = capped;
+    summary.shift_moved = shift[0];
+    summary.shift_capped = shift[1];
     summary.exit_reason = reason;
     summary.kernel = interactor_->kernel_name;
     summary.viscosity = interactor_->viscosity_name;

@@ -121,7 +121,11 @@ class Simulation {
   std::uint64_t no_penetration_changed_ = 0;  ///< fluid particle-steps it changed, this rank
   bool shifting_ = false;         ///< Shifting 1 to 3
   ShiftSettings shift_settings_;
-  std::uint64_t shift_capped_ = 0;  ///< fluid particle-moves capped at 0.1 dp, this rank
+  ShiftCount shift_count_;        ///< fluid particle-moves shifted and capped, this rank
+  void count_shift(const ShiftCount& c) {
+    shift_count_.moved += c.moved;
+    shift_count_.capped += c.capped;
+  }
   CellList cells_;                ///< owned rows (the state is sorted by it)
   CellList merged_;               ///< owned and halo rows, for border particles
   std::vector<std::uint32_t> row_of_sorted_, border_targets_, merged_rows_;

@@ -38,8 +38,11 @@ mpi_restart_test(mpi_solver_restart_mdbc_2_to_3 dambreak2d_mdbc_mpi_Def.xml rest
 mpi_restart_test(mpi_solver_restart_2_to_3 dambreak2d_mpi_Def.xml restart 2 3 0.1)
 # Laminar + SPS viscosity: the stress is state (halo, migration, checkpoint).
 mpi_ranks_test(mpi_solver_ranks_sps dambreak2d_sps_mpi_Def.xml ranks_sps "2 3" 1.01 5)
-# Particle shifting: its sums run over the halo's fluid and walls (Shifting 3).
+# Particle shifting: its sums run over the halo's fluid and walls (Shifting 3), and the halo's
+# walls stop it (Shifting 1); it must have moved particles.
 mpi_ranks_test(mpi_solver_ranks_shift dambreak2d_shift_mpi_Def.xml ranks_shift "2 3" 1.01 5)
+mpi_ranks_test(mpi_solver_ranks_shift_nobound dambreak2d_shift_nobound_mpi_Def.xml ranks_shift_nobound "3" 1.01 5)
+set_tests_properties(mpi_solver_ranks_shift mpi_solver_ranks_shift_nobound PROPERTIES ENVIRONMENT "EXPECT_POSITIVE=shift_moved")
 mpi_restart_test(mpi_solver_restart_sps_2_to_3 dambreak2d_sps_mpi_Def.xml restart_sps 2 3 0.1)
 add_test(NAME mpi_solver_rank_failure
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_rank_failure.sh ${mpi_tools}

@@ -913,6 +913,7 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
   s.dt_clamped = 2;
   s.no_penetration = (std::uint64_t{1} << 40) + 5;
   s.shifting = 3;
+  s.shift_moved = (std::uint64_t{1} << 42) + 1;
   s.shift_capped = (std::uint64_t{1} << 41) + 9;
   s.exit_reason = "unstable: \"rho\" \\ NaN\nat\tparticle 7 \x01";
   s.kernel = "wendland";
@@ -955,6 +956,7 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
                                          "dt_clamped",
                                          "no_penetration",
                                          "shifting",
+                                         "shift_moved",
                                          "shift_capped",
                                          "exit_reason",
                                          "kernel",
@@ -968,6 +970,7 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
   EXPECT_EQ(j.members.at("rebalances").text, "3");
   EXPECT_EQ(j.members.at("no_penetration").text, "1099511627781");
   EXPECT_EQ(j.members.at("shifting").text, "3");
+  EXPECT_EQ(j.members.at("shift_moved").text, "4398046511105");
   EXPECT_EQ(j.members.at("shift_capped").text, "2199023255561");
   EXPECT_EQ(std::strtod(j.members.at("halo_passes_hidden").text.c_str(), nullptr), 0.75);
   const Json& ranks = j.members.at("per_rank");

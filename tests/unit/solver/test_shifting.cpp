@@ -16,14 +16,16 @@ namespace {
 
 constexpr double kH = 0.02;
 constexpr double kDp = 0.01;
-constexpr float kMass = 0.001f;  // rho0 dp^3
+constexpr float kMass = 0.001f;       // rho0 dp^3
+constexpr float kMassBound = 0.0012f;  // unlike the fluid's, so that a mix-up shows
 
-PhysicsConstants constants() {
+/// The constants of the test; in 2D the masses are rho0 dp^2 (times the 3D ones / dp).
+PhysicsConstants constants(int dim = 3) {
   PhysicsConstants c;
   c.h = static_cast<float>(kH);
   c.eta2 = static_cast<float>(0.01 * kH * kH);
-  c.mass_fluid = kMass;
-  c.mass_bound = kMass;
+  c.mass_fluid = dim == 3 ? kMass : static_cast<float>(kMass / kDp);
+  c.mass_bound = dim == 3 ? kMassBound : static_cast<float>(kMassBound / kDp);
   c.rho0 = 1000;
   c.cs0 = 30;
   c.gamma = 7;
@@ -47,9 +49,11 @@ void add(ParticleState& s, double x, double y, double z, std::uint8_t type, floa
   s.owned = s.id.size();
 }
 
-/// The shifting sums of every particle of `s` (sorted in place by the cell list) for `mode`.
+/// The shifting sums of every particle of `s` (sorted in place by the cell list) for `mode`,
+/// in Dim dimensions (2: the x-z plane).
+template <int Dim = 3>
 Derivatives sums(ParticleState& s, int mode) {
-  const CellGrid grid = CellGrid::covering({0, 0, 0}, {1, 1, 1}, 2 * kH, 3);
+  const CellGrid grid = CellGrid::covering({0, 0, 0}, {1, Dim == 3 ? 1.0 : 0.0, 1}, 2 * kH, Dim);
   CellList cells;
   cells.build(grid, s.pos, s.id);
   s.permute(cells.order());
@@ -61,9 +65,9 @@ Derivatives sums(ParticleState& s, int mode) {
   Derivatives d;
   d.with_shift = true;
   d.begin_pass(s.owned);
-  const WendlandKernel<3, float> kernel(kH);
-  interact<3, WendlandKernel<3, float>, ArtificialViscosity, NoDiffusion, true>(hot, cells, PassRows{}, kernel,
-                                                                                 constants(), d);
+  const WendlandKernel<Dim, float> kernel(kH);
+  interact<Dim, WendlandKernel<Dim, float>, ArtificialViscosity, NoDiffusion, true>(hot, cells, PassRows{}, kernel,
+                                                                                     constants(Dim), d);
   return d;
 }
 
@@ -93,14 +97,16 @@ TEST(Shifting, SumsOfAFewNeighboursByHand) {
     for (int k = 0; k < 3; ++k) add(s, xa + nb[k][0], ya + nb[k][1], za + nb[k][2], types[k], rhos[k]);
     return s;
   };
-  double g[3] = {0, 0, 0}, div = 0;
+  double g[3] = {0, 0, 0}, g_abs[3] = {0, 0, 0}, div = 0;
   for (int k = 0; k < 3; ++k) {
     const double rx = -nb[k][0], ry = -nb[k][1], rz = -nb[k][2];  // r_ab = x_a - x_b
     const double r = std::sqrt(rx * rx + ry * ry + rz * rz);
-    const double vf = kMass / rhos[k] * wendland_f(r);
-    g[0] += vf * rx;
-    g[1] += vf * ry;
-    g[2] += vf * rz;
+    const double vf = (types[k] == 3 ? kMass : kMassBound) / rhos[k] * wendland_f(r);
+    const double term[3] = {vf * rx, vf * ry, vf * rz};
+    for (int c = 0; c < 3; ++c) {
+      g[c] += term[c];
+      g_abs[c] += std::abs(term[c]);
+    }
     div -= vf * r * r;
   }
   // Shifting 3: every neighbour counts and none stops the shift.
@@ -108,9 +114,11 @@ TEST(Shifting, SumsOfAFewNeighboursByHand) {
   const Derivatives d = sums(s, 3);
   const float* a = d.shift.data() + 4 * row_of_id(s, 0);
   // Positions are float relative to the grid origin (error 6e-8 m over separations of
-  // 0.016 m or more, relative 4e-6, times the factor's sensitivity of at most 5): 3e-5.
-  for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], g[c], 3e-5 * std::abs(g[c])) << c;
-  EXPECT_NEAR(a[3], div, 3e-5 * div);
+  // 0.012 m or more: relative 1e-5 of each term, times the factor's sensitivity
+  // d ln f / d ln r of at most 5 here): 5e-5 of the sum of the terms' magnitudes, which bounds
+  // the error where the terms cancel (grad C's z component) as where they add (div r).
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(a[c], g[c], 5e-5 * g_abs[c]) << c;
+  EXPECT_NEAR(a[3], div, 5e-5 * div);
   EXPECT_GT(div, 0);
   // Boundary rows carry no sums.
   for (std::uint64_t id = 1; id < 4; ++id) {
@@ -162,17 +170,43 @@ TEST(Shifting, DivergenceOfPositionFindsTheFreeSurface) {
   const float* c = d.shift.data() + 4 * row_of_id(s, centre);
   const float* t = d.shift.data() + 4 * row_of_id(s, top);
   // Inside: div r is the dimension up to the lattice sum's quadrature error (a C2 kernel at
-  // h = 2 dp: well below 1 %), and grad C vanishes by symmetry (float rounding of sums of
-  // opposite terms: 1e-5 of one side's sum, ~2 m^-1).
-  EXPECT_NEAR(c[3], 3.0, 0.03);
-  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], 0.0, 1e-3 * std::abs(t[2])) << k;
+  // h = 2 dp: 0.06 % here; allowed 0.2 %), and grad C vanishes by symmetry up to the float
+  // rounding of some 250 terms of either sign, each below the one-sided sum at the surface
+  // (|t[2]| ~ 35 m^-1): a few 1e-7 of it; allowed 1e-5.
+  EXPECT_NEAR(c[3], 3.0, 0.006);
+  for (int k = 0; k < 3; ++k) EXPECT_NEAR(c[k], 0.0, 1e-5 * std::abs(t[2])) << k;
   // On the top face only the lower half of the support holds particles: div r about half of 3,
   // below DualSPHysics's 3D threshold 2.75, and grad C points down, into the fluid.
   EXPECT_LT(t[3], 2.75);
   EXPECT_GT(t[3], 1.0);
   EXPECT_LT(t[2], 0);
-  EXPECT_NEAR(t[0], 0, 1e-3 * std::abs(t[2]));
-  EXPECT_NEAR(t[1], 0, 1e-3 * std::abs(t[2]));
+  EXPECT_NEAR(t[0], 0, 1e-5 * std::abs(t[2]));
+  EXPECT_NEAR(t[1], 0, 1e-5 * std::abs(t[2]));
+}
+
+TEST(Shifting, TwoDimensionalLattice) {
+  // 15 x 15 particles in the x-z plane: inside div r is 2 (quadrature error 0.08 % here;
+  // allowed 0.2 %) and grad C has no y component; at the top below DualSPHysics's 2D
+  // threshold 1.5.
+  ParticleState s;
+  std::uint64_t centre = 0, top = 0;
+  for (int k = 0; k < 15; ++k)
+    for (int i = 0; i < 15; ++i) {
+      if (i == 7 && k == 7) centre = s.id.size();
+      if (i == 7 && k == 14) top = s.id.size();
+      add(s, 0.4 + i * kDp, 0, 0.4 + k * kDp, 3);
+    }
+  const Derivatives d = sums<2>(s, 3);
+  const float* c = d.shift.data() + 4 * row_of_id(s, centre);
+  const float* t = d.shift.data() + 4 * row_of_id(s, top);
+  EXPECT_NEAR(c[3], 2.0, 0.004);
+  EXPECT_EQ(c[1], 0.0f);
+  EXPECT_EQ(t[1], 0.0f);
+  EXPECT_LT(t[3], 1.5);
+  EXPECT_GT(t[3], 0.5);
+  EXPECT_LT(t[2], 0);
+  EXPECT_NEAR(c[0], 0.0, 1e-5 * std::abs(t[2]));
+  EXPECT_NEAR(c[2], 0.0, 1e-5 * std::abs(t[2]));
 }
 
 TEST(Shifting, ADisplacedParticleIsMovedBackTowardsItsSite) {
@@ -183,7 +217,8 @@ TEST(Shifting, ADisplacedParticleIsMovedBackTowardsItsSite) {
   for (int c = 0; c < 3; ++c) s.pos[3 * r + c] += off[c];
   Derivatives d = sums(s, 3);
   r = row_of_id(s, centre);
-  // The particle moves at 1 m/s for dt = 1e-4 s: A h |v| dt = 4e-6 m per unit of grad C.
+  const float grad[3] = {d.shift[4 * r], d.shift[4 * r + 1], d.shift[4 * r + 2]};
+  // The particle moves at 1 m/s for dt = 1e-4 s: A h |v| dt = -4e-6 m per unit of grad C.
   for (std::size_t q = 0; q < s.size(); ++q) s.vel[3 * q] = 1.0f;
   ShiftSettings k;
   k.dim = 3;
@@ -200,6 +235,8 @@ TEST(Shifting, ADisplacedParticleIsMovedBackTowardsItsSite) {
   EXPECT_LT(along, -0.9 * dr_len * off_len);
   EXPECT_GT(dr_len, 0);
   EXPECT_LT(dr_len, off_len);
+  // Exactly A h |v| dt grad C (below the cap, no surface threshold).
+  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(dr[c], static_cast<float>(-2 * kH * 1.0 * 1e-4 * grad[c])) << c;
 }
 
 TEST(Shifting, DisplacementRule) {
@@ -229,8 +266,9 @@ TEST(Shifting, DisplacementRule) {
   k.max_distance = 0.1 * kDp;
   const double dt = 1e-4;
   const double base = -2 * kH * 5 * dt;  // A h |v| dt = -2e-5 m
-  const std::uint64_t capped = shifting_displacement(s, d, dt, k);
-  EXPECT_EQ(capped, 1u);
+  const ShiftCount count = shifting_displacement(s, d, dt, k);
+  EXPECT_EQ(count.moved, 3u);  // rows 0, 1 and 4
+  EXPECT_EQ(count.capped, 1u);
   // Row 0: div 3 above dim: scale (3 - 1.5) / (2 - 1.5) = 3.
   EXPECT_FLOAT_EQ(d.shift[0], static_cast<float>(3 * base * 1));
   EXPECT_FLOAT_EQ(d.shift[2], static_cast<float>(3 * base * -2));

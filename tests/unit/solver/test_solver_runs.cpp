@@ -123,13 +123,19 @@ TEST(SolverRuns, ShiftingSameBitsForOneAndTwoThreadsAndAcrossARestart) {
   verlet.replace(verlet.find(R"(value="2"/>)"), 11, R"(value="1"/>)");  // StepAlgorithm 1
   expect_same_bits_for_threads_and_restart(dir + "/verlet",
                                            test::column_case(0.02, 0.4, 0.6, verlet + R"(<parameter key="Shifting" value="1"/>)"));
-  // It acts: without it the particles end elsewhere.
+  // It acts: without it the particles end elsewhere, some by more than 1e-5 m (5e-4 dp), where
+  // the rounding of another instantiation of the loop, grown over some 60 steps, stays orders
+  // of magnitude below (a shift is up to A h |v| dt |grad C| ~ 2 x 0.028 x 0.5 x 1e-4 x 20 =
+  // 6e-5 m a step here).
   const std::string plain = test::make_run(dir + "/plain", test::column_case(0.02, 0.4, 0.6, kParams));
   const auto run = test::solve(plain, 0.06, 0.02, 1);
   const ParticleArrays a = read_particle_file(test::part_path(one, 3));
   const ParticleArrays b = read_particle_file(test::part_path(plain, 3));
   ASSERT_EQ(a.id, b.id);
-  EXPECT_NE(a.pos, b.pos);
+  double largest = 0;
+  for (std::size_t k = 0; k < a.pos.size(); ++k) largest = std::max(largest, std::abs(a.pos[k] - b.pos[k]));
+  EXPECT_GT(largest, 1e-5);
+  EXPECT_LT(largest, 0.02);  // a particle spacing: shifting evens the particles out, it does not move the flow
   EXPECT_GT(run.steps, 10);
 }
 
