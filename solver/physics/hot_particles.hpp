@@ -59,8 +59,8 @@ struct HotParticles {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
       const std::size_t k = static_cast<std::size_t>(i);
-      const std::uint8_t t = s.type[gather ? gather[k] : k];
-      const bool blocks = (mode == 1 && t != 3) || (mode == 2 && t == 0);  // ParticleType codes
+      const auto t = static_cast<ParticleType>(s.type[gather ? gather[k] : k]);
+      const bool blocks = (mode == 1 && t != ParticleType::kFluid) || (mode == 2 && t == ParticleType::kFixed);
       shift_block[k] = blocks ? 1.0f : 0.0f;
     }
   }

@@ -111,7 +111,6 @@ std::unique_ptr<Interactor> make_interactor_for(const CaseDef& c, const Resolved
   return with_kernel<Shift, 3>(c, pc, k.h, eos);
 }
 
-
 std::unique_ptr<Interactor> make_shifting_interactor(const CaseDef& c, const ResolvedConstants& k);
 
 }  // namespace sph::solver::detail

@@ -15,7 +15,7 @@ ShiftCount shifting_displacement(const ParticleState& s, Derivatives& d, double 
     float* sh = d.shift.data() + 4 * r;
     const double div = sh[3];
     double scale = 0;
-    if (s.type[r] == 3 && div != Derivatives::kShiftBlocked) {
+    if (static_cast<ParticleType>(s.type[r]) == ParticleType::kFluid && div != Derivatives::kShiftBlocked) {
       const double vx = s.vel[3 * r], vy = k.dim == 3 ? s.vel[3 * r + 1] : 0.0, vz = s.vel[3 * r + 2];
       scale = k.coef * k.h * std::sqrt(vx * vx + vy * vy + vz * vz) * dt;
       if (k.tfs > 0) scale = div < k.tfs ? 0.0 : scale * (div - k.tfs) / surface_span;
