@@ -14,26 +14,35 @@
 
 namespace sph::solver {
 
+/// What the pair loop reads of a neighbour besides its position, in one 32-byte record: the
+/// loop takes eight neighbours' records with eight loads and transposes them into eight
+/// vectors (one per field), where separate arrays would cost seven gathers.
+struct alignas(32) NeighbourRecord {
+  float vx, vy, vz;
+  float rho, press;
+  float inv_rho;      ///< 1 / rho: the loop multiplies instead of dividing
+  float bound;        ///< 1 boundary, 0 fluid (the mass and 1 - bound follow from it)
+  /// Shifting only (else 0): 1 where the particle stops the shift of a fluid particle in its
+  /// support (any boundary particle with Shifting 1, a fixed one with Shifting 2, none with
+  /// Shifting 3).
+  float shift_block;
+};
+static_assert(sizeof(NeighbourRecord) == 32);
+
 /// The arrays live in a ScratchArena: fill() and fill_tau() take them from the arena's open
 /// scope, and they are valid until that scope ends.
 struct HotParticles {
-  std::span<float> x, y, z;     ///< position - origin
-  std::span<float> vx, vy, vz;
-  std::span<float> rho, press;
-  std::span<float> inv_rho;     ///< 1 / rho: the loop multiplies instead of dividing
-  std::span<float> bound;       ///< 1 boundary, 0 fluid (the mass and 1 - bound follow from it)
+  std::span<float> x, y, z;     ///< position - origin (the first pass reads these alone)
+  std::span<NeighbourRecord> rec;
   /// SPS viscosity only: tau / rho per component (xx xy xz yy yz zz), from ParticleState::tau.
   std::span<float> tau[6];
-  /// Shifting only: 1 where a particle in the support stops a fluid particle's shift (any
-  /// boundary particle with Shifting 1, a fixed one with Shifting 2, none with Shifting 3).
-  std::span<float> shift_block;
 
-  /// Arena bytes fill() (and fill_tau() with SPS, fill_shift() with shifting) take for n
-  /// rows, alignment included.
-  static std::size_t scratch_bytes(std::size_t n, bool sps, bool shift = false) {
-    const std::size_t arrays = 10 + (sps ? 6 : 0) + (shift ? 1 : 0);
+  /// Arena bytes fill() (and fill_tau() with SPS) take for n rows, alignment included.
+  /// Shifting takes none: its flag is in the records.
+  static std::size_t scratch_bytes(std::size_t n, bool sps) {
     const std::size_t a = ScratchArena::kAlignment;
-    return arrays * ((4 * n + a - 1) / a * a);
+    const auto aligned = [a](std::size_t bytes) { return (bytes + a - 1) / a * a; };
+    return (3 + (sps ? 6 : 0)) * aligned(4 * n) + aligned(sizeof(NeighbourRecord) * n);
   }
 
   /// Copies the tau of the same n rows (fill_tau after fill, with the same row_of).
@@ -49,19 +58,17 @@ struct HotParticles {
     }
   }
 
-  /// Sets shift_block for the same n rows (after fill, with the same row_of) for `mode`
-  /// (Parameters::shifting, 1 to 3).
-  void fill_shift(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, int mode,
-                  ScratchArena& scratch) {
+  /// Sets the records' shift_block for the same n rows (after fill, with the same row_of) for
+  /// `mode` (Parameters::shifting, 1 to 3).
+  void fill_shift(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, int mode) {
     const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
-    shift_block = scratch.take<float>(n);
     const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
       const std::size_t k = static_cast<std::size_t>(i);
       const auto t = static_cast<ParticleType>(s.type[gather ? gather[k] : k]);
       const bool blocks = (mode == 1 && t != ParticleType::kFluid) || (mode == 2 && t == ParticleType::kFixed);
-      shift_block[k] = blocks ? 1.0f : 0.0f;
+      rec[k].shift_block = blocks ? 1.0f : 0.0f;
     }
   }
 
@@ -71,7 +78,8 @@ struct HotParticles {
   void fill(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, const Vec3& origin,
             const Eos& eos, ScratchArena& scratch) {
     const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
-    for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &rho, &press, &inv_rho, &bound}) *v = scratch.take<float>(n);
+    for (auto* v : {&x, &y, &z}) *v = scratch.take<float>(n);
+    rec = scratch.take<NeighbourRecord>(n);
     const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
@@ -80,13 +88,14 @@ struct HotParticles {
       x[k] = static_cast<float>(s.pos[3 * r] - origin.x);
       y[k] = static_cast<float>(s.pos[3 * r + 1] - origin.y);
       z[k] = static_cast<float>(s.pos[3 * r + 2] - origin.z);
-      vx[k] = s.vel[3 * r];
-      vy[k] = s.vel[3 * r + 1];
-      vz[k] = s.vel[3 * r + 2];
-      rho[k] = s.rho[r];
-      inv_rho[k] = 1.0f / s.rho[r];
-      press[k] = eos.pressure(s.rho[r]);
-      bound[k] = s.type[r] == 3 ? 0.0f : 1.0f;
+      rec[k] = NeighbourRecord{s.vel[3 * r],
+                               s.vel[3 * r + 1],
+                               s.vel[3 * r + 2],
+                               s.rho[r],
+                               eos.pressure(s.rho[r]),
+                               1.0f / s.rho[r],
+                               s.type[r] == 3 ? 0.0f : 1.0f,
+                               0.0f};
     }
   }
 };

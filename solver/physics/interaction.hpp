@@ -13,10 +13,12 @@
 // Speed: for each particle a first pass over its contiguous neighbour ranges keeps the
 // candidates within the support (about a quarter of the 5^dim cells of h in 3D) with their
 // separations and r^2, in order (AVX-512 compress, or AVX2 permutes, where the processor has
-// them); the physics then runs over those alone, without branches (zero for a particle with
-// itself because r_ab = v_ab = 0 and rho_b - rho_a = 0), so it vectorises (`omp simd`,
-// gathers for the neighbours' fields; where the processor has no masked arithmetic this needs
-// -fno-trapping-math, see solver/CMakeLists.txt). Determinism: the ranges and the order inside
+// them); a second copies the kept neighbours' records (NeighbourRecord, one of 32 bytes per
+// particle) into one array per field (with AVX2, eight records at a time and a transpose in
+// registers, in place of a gather per field); the physics then runs over those arrays alone,
+// without branches (zero for a particle with itself because r_ab = v_ab = 0 and
+// rho_b - rho_a = 0), so it vectorises (`omp simd` over contiguous loads; where the processor
+// has no masked arithmetic this needs -fno-trapping-math, see solver/CMakeLists.txt). Determinism: the ranges and the order inside
 // them are fixed by the (cell, id) sort, the compaction keeps that order and the vector
 // reduction order is fixed by the binary, so the sums, and the results, are the same for any
 // number of threads (and, with halos, of ranks).
@@ -56,12 +58,15 @@ struct PassRows {
 };
 
 /// One thread's candidates within the support of the particle at hand: sorted positions and
-/// separations x_a - x_b (float, relative to the grid origin) and r^2, in candidate order.
-/// Sized with kSlack spare entries: the vector path stores whole vectors past the count.
+/// separations x_a - x_b (float, relative to the grid origin) and r^2, in candidate order,
+/// then (stage_records) their records' fields, one array per field of NeighbourRecord.
+/// Sized with kSlack spare entries: the vector paths store whole vectors past the count.
 struct NeighbourBuffer {
   static constexpr std::size_t kSlack = 16;
+  static constexpr int kFields = 8;  ///< the floats of a NeighbourRecord, in its order
   std::vector<std::uint32_t> index;
   std::vector<float> dx, dy, dz, r2;
+  std::vector<float> field[kFields];
   void reserve(std::size_t candidates) {
     if (index.size() >= candidates + kSlack) return;
     const std::size_t n = 2 * candidates + kSlack;  // grows rarely
@@ -70,8 +75,48 @@ struct NeighbourBuffer {
     dy.resize(n);
     dz.resize(n);
     r2.resize(n);
+    for (auto& f : field) f.resize(n);
   }
 };
+
+/// Copies the records of the buffer's first k candidates into its field arrays, in candidate
+/// order. With AVX2, eight records at a time: two 16-byte loads each and an 8 x 8 transpose
+/// in registers (16 shuffles), in place of a gather per field and neighbour. The last block
+/// reads the records of `pad` (any valid row) for the entries past k, which no one reads.
+inline void stage_records(const NeighbourRecord* __restrict rec, NeighbourBuffer& buf, std::size_t k,
+                          std::uint32_t pad) {
+  std::uint32_t* __restrict nb = buf.index.data();
+#if defined(__AVX2__)
+  static_assert(NeighbourBuffer::kFields == 8 && NeighbourBuffer::kSlack >= 8);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(nb + k), _mm256_set1_epi32(static_cast<int>(pad)));
+  float* __restrict out[8];
+  for (int c = 0; c < 8; ++c) out[c] = buf.field[c].data();
+  const float* base = reinterpret_cast<const float*>(rec);
+  for (std::size_t j = 0; j < k; j += 8) {
+    // Rows k and k + 4 share a register: lanes 0-3 from the one, 4-7 from the other.
+    const auto row = [&](int q, int half) {
+      return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(base + 8 * std::size_t{nb[j + q]} + half)),
+                                  _mm_load_ps(base + 8 * std::size_t{nb[j + q + 4]} + half), 1);
+    };
+    for (int half = 0; half < 8; half += 4) {
+      const __m256 a0 = row(0, half), a1 = row(1, half), a2 = row(2, half), a3 = row(3, half);
+      const __m256 u0 = _mm256_unpacklo_ps(a0, a1), u1 = _mm256_unpackhi_ps(a0, a1);
+      const __m256 u2 = _mm256_unpacklo_ps(a2, a3), u3 = _mm256_unpackhi_ps(a2, a3);
+      _mm256_storeu_ps(out[half + 0] + j, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(1, 0, 1, 0)));
+      _mm256_storeu_ps(out[half + 1] + j, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(3, 2, 3, 2)));
+      _mm256_storeu_ps(out[half + 2] + j, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(1, 0, 1, 0)));
+      _mm256_storeu_ps(out[half + 3] + j, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(3, 2, 3, 2)));
+    }
+  }
+#else
+  (void)pad;
+  for (std::size_t j = 0; j < k; ++j) {
+    const NeighbourRecord& r = rec[nb[j]];
+    const float v[8] = {r.vx, r.vy, r.vz, r.rho, r.press, r.inv_rho, r.bound, r.shift_block};
+    for (int c = 0; c < 8; ++c) buf.field[c][j] = v[c];
+  }
+#endif
+}
 
 #if !defined(__AVX512F__) && defined(__AVX2__)
 namespace detail {
@@ -197,13 +242,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const float* __restrict x = hp.x.data();
   const float* __restrict y = hp.y.data();
   const float* __restrict z = hp.z.data();
-  const float* __restrict vx = hp.vx.data();
-  const float* __restrict vy = hp.vy.data();
-  const float* __restrict vz = hp.vz.data();
-  const float* __restrict rho = hp.rho.data();
-  const float* __restrict press = hp.press.data();
-  const float* __restrict inv_rho = hp.inv_rho.data();
-  const float* __restrict bound = hp.bound.data();
+  const NeighbourRecord* __restrict rec = hp.rec.data();
   // A neighbour's mass and fluid flag follow from its boundary flag (exact selects): two
   // fewer gathers per neighbour than loading them.
   const float mass_fluid = c.mass_fluid, mass_bound = c.mass_bound;
@@ -214,8 +253,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const float* __restrict t3 = Viscosity::kSps ? hp.tau[3].data() : nullptr;
   const float* __restrict t4 = Viscosity::kSps ? hp.tau[4].data() : nullptr;
   const float* __restrict t5 = Viscosity::kSps ? hp.tau[5].data() : nullptr;
-  // Shifting: which neighbours stop a particle's shift, and the sums' destination.
-  const float* __restrict shift_block = Shift ? hp.shift_block.data() : nullptr;
+  // Shifting: the sums' destination.
   float* const shift_out = Shift ? out.shift.data() : nullptr;
   const auto cell_of = cells.cell_of_sorted();
   std::uint32_t* const cost = out.track_cost ? out.candidates.data() : nullptr;
@@ -229,10 +267,11 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
     for (std::int64_t ai = 0; ai < n; ++ai) {
       const std::size_t a = targets ? targets[ai] : static_cast<std::size_t>(ai);
       const std::size_t row = row_of ? row_of[a] : a;
-      const bool a_bound = bound[a] != 0.0f;
+      const NeighbourRecord self = rec[a];
+      const bool a_bound = self.bound != 0.0f;
       const float xa = x[a], ya = y[a], za = z[a];
-      const float vxa = vx[a], vya = vy[a], vza = vz[a];
-      const float rho_a = rho[a], press_a = press[a], inv_rho_a = inv_rho[a];
+      const float vxa = self.vx, vya = self.vy, vza = self.vz;
+      const float rho_a = self.rho, press_a = self.press, inv_rho_a = self.inv_rho;
       float ax = 0, ay = 0, az = 0, drho = 0;
       // SPS: the particle's own tau / rho, and its velocity gradient sums (see LaminarSpsViscosity).
       float ta0 = 0, ta1 = 0, ta2 = 0, ta3 = 0, ta4 = 0, ta5 = 0;
@@ -260,26 +299,34 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       // The work of this row: each kept neighbour costs the body's ~75 operations and its
       // gathers, each candidate the first pass's ~8 (in kept-neighbour units, an eighth).
       if (cost) cost[row] = static_cast<std::uint32_t>(k + visited / 8);
+      stage_records(rec, buf, k, static_cast<std::uint32_t>(a));
       const std::uint32_t* __restrict nb = buf.index.data();
       const float* __restrict bdx = buf.dx.data();
       const float* __restrict bdy = buf.dy.data();
       const float* __restrict bdz = buf.dz.data();
       const float* __restrict br2 = buf.r2.data();
+      const float* __restrict vx = buf.field[0].data();  // the neighbours' fields, by j
+      const float* __restrict vy = buf.field[1].data();
+      const float* __restrict vz = buf.field[2].data();
+      const float* __restrict rho = buf.field[3].data();
+      const float* __restrict press = buf.field[4].data();
+      const float* __restrict inv_rho = buf.field[5].data();
+      const float* __restrict bound = buf.field[6].data();
+      const float* __restrict shift_block = buf.field[7].data();
       pairs += k > 0 ? k - 1 : 0;  // less the particle itself
       if (a_bound) {
         // A boundary particle: continuity (and full density diffusion) with fluid neighbours.
 #pragma omp simd reduction(+ : drho)
         for (std::size_t j = 0; j < k; ++j) {
-          const std::uint32_t b = nb[j];
           const float dx = bdx[j], dz = bdz[j];
           const float dy = Dim == 3 ? bdy[j] : 0.0f;
           const float r2 = br2[j];
           // Boundary neighbours drop out (f = 0), so the mass is the fluid's.
-          const float f = kernel.grad_factor(std::sqrt(r2)) * (1.0f - bound[b]);
-          const float dot = (vxa - vx[b]) * dx + (Dim == 3 ? (vya - vy[b]) * dy : 0.0f) + (vza - vz[b]) * dz;
+          const float f = kernel.grad_factor(std::sqrt(r2)) * (1.0f - bound[j]);
+          const float dot = (vxa - vx[j]) * dx + (Dim == 3 ? (vya - vy[j]) * dy : 0.0f) + (vza - vz[j]) * dz;
           float d = mass_fluid * f * dot;
           if constexpr (Diffusion::kActive && Diffusion::kFull) {
-            d += diffusion.term(rho[b] - rho_a, dz, f * r2, 1.0f / (r2 + eta2), mass_fluid * inv_rho[b], 1.0f);
+            d += diffusion.term(rho[j] - rho_a, dz, f * r2, 1.0f / (r2 + eta2), mass_fluid * inv_rho[j], 1.0f);
           }
           drho += d;
         }
@@ -291,16 +338,15 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       float sgx = 0, sgy = 0, sgz = 0, sdiv = 0, sblock = 0;  // shifting
 #pragma omp simd reduction(+ : ax, ay, az, drho, g0, g1, g2, g3, g4, g5, sgx, sgy, sgz, sdiv) reduction(max : visc, sblock)
       for (std::size_t j = 0; j < k; ++j) {
-        const std::uint32_t b = nb[j];
         const float dx = bdx[j], dz = bdz[j];
         const float dy = Dim == 3 ? bdy[j] : 0.0f;
         const float r2 = br2[j];
         const float f = kernel.grad_factor(std::sqrt(r2));
-        const float dvx = vxa - vx[b], dvz = vza - vz[b];
-        const float dvy = Dim == 3 ? vya - vy[b] : 0.0f;
+        const float dvx = vxa - vx[j], dvz = vza - vz[j];
+        const float dvy = Dim == 3 ? vya - vy[j] : 0.0f;
         const float dot = dvx * dx + dvy * dy + dvz * dz;
-        const float bound_b = bound[b];
-        const float m = bound_b != 0.0f ? mass_bound : mass_fluid, rho_b = rho[b], inv_rho_b = inv_rho[b];
+        const float bound_b = bound[j];
+        const float m = bound_b != 0.0f ? mass_bound : mass_fluid, rho_b = rho[j], inv_rho_b = inv_rho[j];
         const float r2_eta2 = r2 + eta2;
         const float inv_r2_eta2 = 1.0f / r2_eta2;
         float d = m * f * dot;
@@ -309,13 +355,14 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           d += diffusion.term(rho_b - rho_a, dz, f * r2, inv_r2_eta2, m * inv_rho_b, pair);
         }
         drho += d;
-        const float prs = -m * (press_a + press[b]) * (inv_rho_a * inv_rho_b) * f;
+        const float prs = -m * (press_a + press[j]) * (inv_rho_a * inv_rho_b) * f;
         const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, bound_b);
         const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, bound_b);
         ax += g * dx + v * dvx;
         ay += g * dy + v * dvy;
         az += g * dz + v * dvz;
         if constexpr (Viscosity::kSps) {
+          const std::uint32_t b = nb[j];
           const float frx = f * dx, fry = f * dy, frz = f * dz;
           const float sxx = ta0 + t0[b], sxy = ta1 + t1[b], sxz = ta2 + t2[b];
           const float syy = ta3 + t3[b], syz = ta4 + t4[b], szz = ta5 + t5[b];
@@ -338,7 +385,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           sgy += vf * dy;
           sgz += vf * dz;
           sdiv -= vf * r2;
-          sblock = std::max(sblock, shift_block[b]);
+          sblock = std::max(sblock, shift_block[j]);
         }
         visc = std::max(visc, dot * inv_r2_eta2);
       }

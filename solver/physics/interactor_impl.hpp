@@ -41,7 +41,7 @@ class InteractorImpl final : public Interactor {
       hot_.fill(s, cells.size(), row_of_sorted, origin, eos_any_, *scratch_);
     }
     if constexpr (Viscosity::kSps) hot_.fill_tau(s, cells.size(), row_of_sorted, *scratch_);
-    if constexpr (Shift) hot_.fill_shift(s, cells.size(), row_of_sorted, shift_mode_, *scratch_);
+    if constexpr (Shift) hot_.fill_shift(s, cells.size(), row_of_sorted, shift_mode_);
   }
   void compute(const CellList& cells, const PassRows& rows, Derivatives& out, InteractionCount* count) override {
     if (!loaded_ || hot_.x.size() != cells.size())

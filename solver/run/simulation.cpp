@@ -241,7 +241,7 @@ void Simulation::load() {
 
   // The step's largest phase is the pass (the loop's arrays); the sort and the output take
   // less. Under MPI the halo rows add to it, and the arena grows in the first step.
-  scratch_.reserve(HotParticles::scratch_bytes(state_.owned, sps, shifting_));
+  scratch_.reserve(HotParticles::scratch_bytes(state_.owned, sps));
 
   // Prescribed motion and wave paddles (pure functions of time: nothing to checkpoint), damping.
   MotionOptions mo;

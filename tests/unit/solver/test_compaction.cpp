@@ -1,7 +1,8 @@
 // The pair loop's first pass (compact_within): the candidates it keeps, their order and their
 // separations, against a plain filter, for ranges of every length around the vector widths
 // (8 with AVX2, 16 with AVX-512) and starting anywhere, so every tail mask is taken. Whichever
-// path the build compiled (AVX-512, AVX2 or scalar), the result must be the filter's.
+// path the build compiled (AVX-512, AVX2 or scalar), the result must be the filter's. Then the
+// copy of the kept neighbours' records into per-field arrays (stage_records).
 
 #include <gtest/gtest.h>
 
@@ -144,6 +145,29 @@ TEST(Compaction, RangesEndingAtTheArraysEnd) {
     Cloud c = cloud(n, 100 + static_cast<std::uint32_t>(n));
     for (auto* v : {&c.x, &c.y, &c.z}) v->shrink_to_fit();
     for (std::size_t lo = 0; lo < n; ++lo) check_range<3>(c, lo, n, 0, 0.0f, 0.0f, 0.0f);
+  }
+}
+
+// The second step (stage_records): each kept neighbour's record, field by field, in candidate
+// order, for every count around the transpose's block of eight, with indices in any order and
+// repeated, and records at the ends of their array. Exact: it only moves floats.
+TEST(Compaction, StagesTheRecordsOfTheKeptNeighboursInOrder) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> u(-10.0f, 10.0f);
+  std::vector<NeighbourRecord> rec(53);
+  for (auto& r : rec) r = NeighbourRecord{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};
+  NeighbourBuffer buf;
+  for (std::size_t k = 0; k <= 41; ++k) {
+    buf.reserve(k);
+    std::uniform_int_distribution<std::uint32_t> row(0, static_cast<std::uint32_t>(rec.size() - 1));
+    for (std::size_t j = 0; j < k; ++j) buf.index[j] = j % 5 == 0 ? (j % 2 ? 0u : 52u) : row(rng);
+    stage_records(rec.data(), buf, k, 52);
+    for (std::size_t j = 0; j < k; ++j) {
+      const NeighbourRecord& r = rec[buf.index[j]];
+      const float want[8] = {r.vx, r.vy, r.vz, r.rho, r.press, r.inv_rho, r.bound, r.shift_block};
+      for (int f = 0; f < NeighbourBuffer::kFields; ++f)
+        ASSERT_EQ(buf.field[f][j], want[f]) << "count " << k << " entry " << j << " field " << f;
+    }
   }
 }
 

@@ -61,7 +61,7 @@ Derivatives sums(ParticleState& s, int mode) {
   const ScratchArena::Scope loaded(scratch);
   HotParticles hot;
   hot.fill(s, s.size(), {}, grid.origin, Eos{}, scratch);
-  hot.fill_shift(s, s.size(), {}, mode, scratch);
+  hot.fill_shift(s, s.size(), {}, mode);
   Derivatives d;
   d.with_shift = true;
   d.begin_pass(s.owned);
