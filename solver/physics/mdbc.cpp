@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/error.hpp"
 
@@ -59,6 +60,11 @@ struct GhostSums {
     add(d, kernel.w(r), kernel.grad_factor(r), mass / rho_j, mass);
   }
 
+  /// The k fluid particles kept in `buf` (all within the support), in one vectorised loop:
+  /// the same sums as add() for each, with the symmetric block V F d_c d_e summed once.
+  template <class Kernel>
+  void add_kept(const Kernel& kernel, const struct GhostBuffer& buf, std::size_t k, double mass);
+
   /// Solves A u = b by Gaussian elimination with partial pivoting; returns det A (0 when
   /// singular, u untouched then).
   double solve(double u[N]) const {
@@ -114,6 +120,73 @@ struct GhostSums {
   }
 };
 
+/// One thread's fluid candidates of a ghost node kept within the support: separations
+/// x_g - x_j, r^2 and rho_j, filled without branches (every candidate is written, the count
+/// advances for those kept).
+struct GhostBuffer {
+  std::vector<double> dx, dy, dz, r2;
+  std::vector<float> rho;
+  void reserve(std::size_t n) {
+    if (dx.size() >= n) return;
+    const std::size_t m = 2 * n + 16;
+    for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(m);
+    rho.resize(m);
+  }
+};
+
+template <int Dim>
+template <class Kernel>
+void GhostSums<Dim>::add_kept(const Kernel& kernel, const GhostBuffer& buf, std::size_t k, double mass) {
+  const double* __restrict bx = buf.dx.data();
+  const double* __restrict by = buf.dy.data();
+  const double* __restrict bz = buf.dz.data();
+  const double* __restrict br2 = buf.r2.data();
+  const float* __restrict brho = buf.rho.data();
+  // Sums of V W, m W, V W d_c, V F d_c, V F d_c d_e (c <= e) and m F d_c; d = (x, y, z) in 3D,
+  // (x, z) in 2D.
+  double vw = 0, mw = 0, vw0 = 0, vw1 = 0, vw2 = 0, vg0 = 0, vg1 = 0, vg2 = 0;
+  double g00 = 0, g01 = 0, g02 = 0, g11 = 0, g12 = 0, g22 = 0, mg0 = 0, mg1 = 0, mg2 = 0;
+#pragma omp simd reduction(+ : vw, mw, vw0, vw1, vw2, vg0, vg1, vg2, g00, g01, g02, g11, g12, g22, mg0, mg1, mg2)
+  for (std::size_t i = 0; i < k; ++i) {
+    const double r = std::sqrt(br2[i]);
+    const double w = kernel.w(r), f = kernel.grad_factor(r);
+    const double volume = mass / static_cast<double>(brho[i]);
+    const double d0 = bx[i], d1 = Dim == 3 ? by[i] : bz[i], d2 = Dim == 3 ? bz[i] : 0.0;
+    const double v_w = volume * w, v_f = volume * f, m_f = mass * f;
+    vw += v_w;
+    mw += mass * w;
+    vw0 += v_w * d0;
+    vw1 += v_w * d1;
+    vg0 += v_f * d0;
+    vg1 += v_f * d1;
+    g00 += v_f * d0 * d0;
+    g01 += v_f * d0 * d1;
+    g11 += v_f * d1 * d1;
+    mg0 += m_f * d0;
+    mg1 += m_f * d1;
+    if constexpr (Dim == 3) {
+      vw2 += v_w * d2;
+      vg2 += v_f * d2;
+      g02 += v_f * d0 * d2;
+      g12 += v_f * d1 * d2;
+      g22 += v_f * d2 * d2;
+      mg2 += m_f * d2;
+    }
+  }
+  const double vwd[3] = {vw0, vw1, vw2}, vgd[3] = {vg0, vg1, vg2}, mgd[3] = {mg0, mg1, mg2};
+  const double gg[3][3] = {{g00, g01, g02}, {g01, g11, g12}, {g02, g12, g22}};
+  sum_w += vw;
+  sum_mw += mw;
+  a[0][0] += vw;
+  b[0] += mw;
+  for (int c = 0; c < N - 1; ++c) {
+    a[0][c + 1] += vwd[c];
+    a[c + 1][0] += vgd[c];
+    for (int e = 0; e < N - 1; ++e) a[c + 1][e + 1] += gg[c][e];
+    b[c + 1] += mgd[c];
+  }
+}
+
 template <int Dim, class Kernel>
 double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const double* xb, const double* xg,
                           std::span<const double> xj, std::span<const float> rhoj, float current, int* how) {
@@ -159,31 +232,52 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
   const float* normal = st.normal.data();
   const auto fluid = static_cast<std::uint8_t>(ParticleType::kFluid);
   std::uint64_t first = 0, zeroth = 0, dry = 0, kept = 0;
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : first, zeroth, dry, kept) if (n >= 4096)
-  for (std::int64_t t = 0; t < n; ++t) {
-    const std::uint32_t k = targets.empty() ? static_cast<std::uint32_t>(t) : targets[t];
-    const std::uint32_t r = row_of ? row_of[k] : k;
-    if (type[r] == fluid) continue;
-    const float* nb = normal + 3 * r;
-    if (nb[0] == 0.0f && nb[1] == 0.0f && nb[2] == 0.0f) continue;
-    const double xb[3] = {pos[3 * r], pos[3 * r + 1], pos[3 * r + 2]};
-    const double xg[3] = {xb[0] + nb[0], xb[1] + nb[1], xb[2] + nb[2]};
-    GhostSums<Dim> g;
-    cells.for_each_neighbour_range(cells.grid().coords(xg[0], xg[1], xg[2]), [&](std::uint32_t lo, std::uint32_t hi) {
-      if (fluid_before[hi] == fluid_before[lo]) return;
-      for (std::uint32_t q = lo; q < hi; ++q) {
-        const std::uint32_t j = row_of ? row_of[q] : q;
-        if (type[j] == fluid) g.add_if_within(kernel, support2, xg, pos + 3 * j, rho[j], s.mass_fluid);
-      }
-    });
-    const double back[3] = {-double(nb[0]), -double(nb[1]), -double(nb[2])};
-    int how = 0;
-    const double value = g.density(s, back, st.rho[r], &how);
-    st.rho[r] = static_cast<float>(value);
-    first += how == 0;
-    zeroth += how == 1;
-    dry += how == 2;
-    kept += how == 3;
+#pragma omp parallel if (n >= 4096)
+  {
+    GhostBuffer buf;  // this thread's
+#pragma omp for schedule(dynamic, 256) reduction(+ : first, zeroth, dry, kept)
+    for (std::int64_t t = 0; t < n; ++t) {
+      const std::uint32_t k = targets.empty() ? static_cast<std::uint32_t>(t) : targets[t];
+      const std::uint32_t r = row_of ? row_of[k] : k;
+      if (type[r] == fluid) continue;
+      const float* nb = normal + 3 * r;
+      if (nb[0] == 0.0f && nb[1] == 0.0f && nb[2] == 0.0f) continue;
+      const double xb[3] = {pos[3 * r], pos[3 * r + 1], pos[3 * r + 2]};
+      const double xg[3] = {xb[0] + nb[0], xb[1] + nb[1], xb[2] + nb[2]};
+      GhostSums<Dim> g;
+      // The fluid candidates within the support, in (cell, id) order, then their sums.
+      std::size_t within = 0;
+      cells.for_each_neighbour_range(cells.grid().coords(xg[0], xg[1], xg[2]), [&](std::uint32_t lo, std::uint32_t hi) {
+        if (fluid_before[hi] == fluid_before[lo]) return;
+        buf.reserve(within + (hi - lo));
+        double* __restrict ox = buf.dx.data();
+        double* __restrict oy = buf.dy.data();
+        double* __restrict oz = buf.dz.data();
+        double* __restrict or2 = buf.r2.data();
+        float* __restrict orho = buf.rho.data();
+        for (std::uint32_t q = lo; q < hi; ++q) {
+          const std::uint32_t j = row_of ? row_of[q] : q;
+          const double* xj = pos + 3 * j;
+          const double d[3] = {xg[0] - xj[0], Dim == 3 ? xg[1] - xj[1] : 0.0, xg[2] - xj[2]};
+          const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+          ox[within] = d[0];
+          oy[within] = d[1];
+          oz[within] = d[2];
+          or2[within] = r2;
+          orho[within] = rho[j];
+          within += (type[j] == fluid) & (r2 < support2) ? 1 : 0;
+        }
+      });
+      g.add_kept(kernel, buf, within, s.mass_fluid);
+      const double back[3] = {-double(nb[0]), -double(nb[1]), -double(nb[2])};
+      int how = 0;
+      const double value = g.density(s, back, st.rho[r], &how);
+      st.rho[r] = static_cast<float>(value);
+      first += how == 0;
+      zeroth += how == 1;
+      dry += how == 2;
+      kept += how == 3;
+    }
   }
   return {first, zeroth, dry, kept};
 }
