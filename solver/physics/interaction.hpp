@@ -18,10 +18,10 @@
 // registers, in place of a gather per field); the physics then runs over those arrays alone,
 // without branches (zero for a particle with itself because r_ab = v_ab = 0 and
 // rho_b - rho_a = 0), so it vectorises (`omp simd` over contiguous loads; where the processor
-// has no masked arithmetic this needs -fno-trapping-math, see solver/CMakeLists.txt). Determinism: the ranges and the order inside
-// them are fixed by the (cell, id) sort, the compaction keeps that order and the vector
-// reduction order is fixed by the binary, so the sums, and the results, are the same for any
-// number of threads (and, with halos, of ranks).
+// has no masked arithmetic this needs -fno-trapping-math, see solver/CMakeLists.txt).
+// Determinism: the ranges and the order inside them are fixed by the (cell, id) sort, the
+// compaction keeps that order and the vector reduction order is fixed by the binary, so the
+// sums, and the results, are the same for any number of threads (and, with halos, of ranks).
 
 #include <algorithm>
 #include <cmath>
@@ -93,7 +93,7 @@ inline void stage_records(const NeighbourRecord* __restrict rec, NeighbourBuffer
   for (int c = 0; c < 8; ++c) out[c] = buf.field[c].data();
   const float* base = reinterpret_cast<const float*>(rec);
   for (std::size_t j = 0; j < k; j += 8) {
-    // Rows k and k + 4 share a register: lanes 0-3 from the one, 4-7 from the other.
+    // Records q and q + 4 share a register: lanes 0-3 from the one, 4-7 from the other.
     const auto row = [&](int q, int half) {
       return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(base + 8 * std::size_t{nb[j + q]} + half)),
                                   _mm_load_ps(base + 8 * std::size_t{nb[j + q + 4]} + half), 1);
@@ -244,7 +244,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const float* __restrict z = hp.z.data();
   const NeighbourRecord* __restrict rec = hp.rec.data();
   // A neighbour's mass and fluid flag follow from its boundary flag (exact selects): two
-  // fewer gathers per neighbour than loading them.
+  // fields fewer in its record.
   const float mass_fluid = c.mass_fluid, mass_bound = c.mass_bound;
   // SPS viscosity: tau / rho of the neighbours (zero for boundary particles).
   const float* __restrict t0 = Viscosity::kSps ? hp.tau[0].data() : nullptr;
@@ -297,7 +297,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       for (int q = 0; q < ranges; ++q)
         k = compact_within<Dim>(range_lo[q], range_hi[q], xa, ya, za, x, y, z, support2, buf, k);
       // The work of this row: each kept neighbour costs the body's ~75 operations and its
-      // gathers, each candidate the first pass's ~8 (in kept-neighbour units, an eighth).
+      // staging, each candidate the first pass's ~8 (in kept-neighbour units, an eighth).
       if (cost) cost[row] = static_cast<std::uint32_t>(k + visited / 8);
       stage_records(rec, buf, k, static_cast<std::uint32_t>(a));
       const std::uint32_t* __restrict nb = buf.index.data();
