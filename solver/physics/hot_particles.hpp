@@ -18,6 +18,8 @@ namespace sph::solver {
 /// loop takes eight neighbours' records with eight loads and transposes them into eight
 /// vectors (one per field), where separate arrays would cost seven gathers.
 struct alignas(32) NeighbourRecord {
+  /// Each field's place among the record's eight floats (and NeighbourBuffer::field's).
+  enum Field : int { kVx, kVy, kVz, kRho, kPress, kInvRho, kBound, kShiftBlock, kFields };
   float vx, vy, vz;
   float rho, press;
   float inv_rho;      ///< 1 / rho: the loop multiplies instead of dividing
@@ -27,7 +29,7 @@ struct alignas(32) NeighbourRecord {
   /// Shifting 3).
   float shift_block;
 };
-static_assert(sizeof(NeighbourRecord) == 32);
+static_assert(sizeof(NeighbourRecord) == NeighbourRecord::kFields * sizeof(float));
 
 /// The arrays live in a ScratchArena: fill() and fill_tau() take them from the arena's open
 /// scope, and they are valid until that scope ends.

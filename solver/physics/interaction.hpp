@@ -63,7 +63,7 @@ struct PassRows {
 /// Sized with kSlack spare entries: the vector paths store whole vectors past the count.
 struct NeighbourBuffer {
   static constexpr std::size_t kSlack = 16;
-  static constexpr int kFields = 8;  ///< the floats of a NeighbourRecord, in its order
+  static constexpr int kFields = NeighbourRecord::kFields;  ///< one array per field, in the record's order
   std::vector<std::uint32_t> index;
   std::vector<float> dx, dy, dz, r2;
   std::vector<float> field[kFields];
@@ -110,11 +110,10 @@ inline void stage_records(const NeighbourRecord* __restrict rec, NeighbourBuffer
   }
 #else
   (void)pad;
-  for (std::size_t j = 0; j < k; ++j) {
-    const NeighbourRecord& r = rec[nb[j]];
-    const float v[8] = {r.vx, r.vy, r.vz, r.rho, r.press, r.inv_rho, r.bound, r.shift_block};
-    for (int c = 0; c < 8; ++c) buf.field[c][j] = v[c];
-  }
+  const float* base = reinterpret_cast<const float*>(rec);
+  constexpr int fields = NeighbourBuffer::kFields;
+  for (std::size_t j = 0; j < k; ++j)
+    for (int c = 0; c < fields; ++c) buf.field[c][j] = base[fields * std::size_t{nb[j]} + c];
 #endif
 }
 
@@ -305,14 +304,15 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       const float* __restrict bdy = buf.dy.data();
       const float* __restrict bdz = buf.dz.data();
       const float* __restrict br2 = buf.r2.data();
-      const float* __restrict vx = buf.field[0].data();  // the neighbours' fields, by j
-      const float* __restrict vy = buf.field[1].data();
-      const float* __restrict vz = buf.field[2].data();
-      const float* __restrict rho = buf.field[3].data();
-      const float* __restrict press = buf.field[4].data();
-      const float* __restrict inv_rho = buf.field[5].data();
-      const float* __restrict bound = buf.field[6].data();
-      const float* __restrict shift_block = buf.field[7].data();
+      using F = NeighbourRecord;  // the neighbours' fields, by j
+      const float* __restrict vx = buf.field[F::kVx].data();
+      const float* __restrict vy = buf.field[F::kVy].data();
+      const float* __restrict vz = buf.field[F::kVz].data();
+      const float* __restrict rho = buf.field[F::kRho].data();
+      const float* __restrict press = buf.field[F::kPress].data();
+      const float* __restrict inv_rho = buf.field[F::kInvRho].data();
+      const float* __restrict bound = buf.field[F::kBound].data();
+      const float* __restrict shift_block = buf.field[F::kShiftBlock].data();
       pairs += k > 0 ? k - 1 : 0;  // less the particle itself
       if (a_bound) {
         // A boundary particle: continuity (and full density diffusion) with fluid neighbours.

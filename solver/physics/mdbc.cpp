@@ -12,6 +12,20 @@
 namespace sph::solver {
 namespace {
 
+/// One thread's fluid candidates of a ghost node kept within the support: separations
+/// x_g - x_j, r^2 and rho_j, filled without branches (every candidate is written, the count
+/// advances for those kept).
+struct GhostBuffer {
+  std::vector<double> dx, dy, dz, r2;
+  std::vector<float> rho;
+  void reserve(std::size_t n) {
+    if (dx.size() >= n) return;
+    const std::size_t m = 2 * n + 16;
+    for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(m);
+    rho.resize(m);
+  }
+};
+
 /// The sums at one ghost node: the corrected-kernel system A u = b, with N = Dim + 1 unknowns
 /// (rho_g and minus its gradient; in 2D the axes x and z).
 template <int Dim>
@@ -63,7 +77,7 @@ struct GhostSums {
   /// The k fluid particles kept in `buf` (all within the support), in one vectorised loop:
   /// the same sums as add() for each, with the symmetric block V F d_c d_e summed once.
   template <class Kernel>
-  void add_kept(const Kernel& kernel, const struct GhostBuffer& buf, std::size_t k, double mass);
+  void add_kept(const Kernel& kernel, const GhostBuffer& buf, std::size_t k, double mass);
 
   /// Solves A u = b by Gaussian elimination with partial pivoting; returns det A (0 when
   /// singular, u untouched then).
@@ -117,20 +131,6 @@ struct GhostSums {
     }
     *how = 1;
     return sum_mw / sum_w;
-  }
-};
-
-/// One thread's fluid candidates of a ghost node kept within the support: separations
-/// x_g - x_j, r^2 and rho_j, filled without branches (every candidate is written, the count
-/// advances for those kept).
-struct GhostBuffer {
-  std::vector<double> dx, dy, dz, r2;
-  std::vector<float> rho;
-  void reserve(std::size_t n) {
-    if (dx.size() >= n) return;
-    const std::size_t m = 2 * n + 16;
-    for (auto* v : {&dx, &dy, &dz, &r2}) v->resize(m);
-    rho.resize(m);
   }
 };
 
