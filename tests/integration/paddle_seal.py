@@ -31,7 +31,7 @@ import h5py
 import numpy as np
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
+sys.path.insert(0, str(SOURCE_DIR / "scripts/pylib"))
 from runs import put_parameter, set_dp, set_parameter  # noqa: E402
 
 FLAP = ('<flap><mkbound value="10" /><waveorder value="1" /><start value="0" /><duration value="0" />'

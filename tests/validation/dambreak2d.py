@@ -40,7 +40,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from runs import RunError, run_is_current, run_steps, write_case
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts/pylib"))
+from runs import RunError, run_is_current, run_steps, write_case  # noqa: E402
 
 SOURCE_DIR = Path(__file__).resolve().parents[2]
 DEFAULT_CASE = SOURCE_DIR / "cases/dambreak2d/dambreak2d_Def.xml"

@@ -40,7 +40,8 @@ import xml.etree.ElementTree as ET
 
 import numpy as np
 
-from runs import RunError, run_is_current, write_case
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts/pylib"))
+from runs import RunError, run_is_current, write_case  # noqa: E402
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
 DEFAULT_CASE = SOURCE_DIR / "cases/waveflume2d/waveflume2d_irregular_Def.xml"

@@ -81,7 +81,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from runs import RunError, write_case
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts/pylib"))
+from runs import RunError, write_case  # noqa: E402
 
 SOURCE_DIR = Path(__file__).resolve().parents[2]
 DEFAULT_CASE = SOURCE_DIR / "cases/spheric_test2/spheric_test2_Def.xml"

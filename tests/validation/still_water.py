@@ -50,7 +50,8 @@ from pathlib import Path
 import h5py
 import numpy as np
 
-from runs import RunError, run_is_current, run_steps
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts/pylib"))
+from runs import RunError, run_is_current, run_steps  # noqa: E402
 
 FLUID = 3
 PROBE_FRACTIONS = (0.25, 0.50, 0.75)

@@ -25,7 +25,8 @@ import subprocess
 import sys
 
 import numpy as np
-from runs import set_dp
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[2] / "scripts/pylib"))
+from runs import set_dp  # noqa: E402
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[2]
 

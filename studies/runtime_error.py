@@ -20,8 +20,8 @@ The CSV (OUT/runtime_error.csv, or OUT/runtime_error_still_water_2d.csv): case, 
 particles, steps, wall seconds, ns per particle-step, error. The plot (the same name, .png):
 error against wall time, log-log, one line per option set.
 
-    /usr/bin/python3 bench/runtime_error.py --gencase G --solver S --out OUT --dp 0.04 0.02 0.01 0.005
-    /usr/bin/python3 bench/runtime_error.py --case still_water_2d --gencase G --solver S --out OUT
+    /usr/bin/python3 studies/runtime_error.py --gencase G --solver S --out OUT --dp 0.04 0.02 0.01 0.005
+    /usr/bin/python3 studies/runtime_error.py --case still_water_2d --gencase G --solver S --out OUT
 """
 import argparse
 import csv
@@ -32,7 +32,7 @@ import re
 import subprocess
 import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "tests/validation"))
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent.parent / "scripts/pylib"))
 from runs import put_parameter, write_case  # noqa: E402
 
 HERE = pathlib.Path(__file__).resolve().parent

@@ -3,7 +3,7 @@
 approach each other as dp shrinks, with no experiment in the measure.
 
 Takes the run directories of one case at dp, dp/2, dp/4, ... (for example the ones
-bench/runtime_error.py leaves in its work folder) and, at each of --times, puts every run's fluid
+studies/runtime_error.py leaves in its work folder) and, at each of --times, puts every run's fluid
 on one grid of spacing --grid (default: the finest run's dp) by the run's own kernel and h:
 
     c(x) = sum_j (m_j / rho_j) W(x - x_j, h)            (the kernel sum: about 1 in the water)
@@ -20,7 +20,7 @@ measure is log2(D(dp, dp/2) / D(dp/2, dp/4)) (the usual self-convergence estimat
 solution needed). One CSV row per time and pair of rungs, the orders on stdout and in a second
 CSV, and a log-log plot of the differences against the coarse dp.
 
-    /usr/bin/python3 bench/self_convergence.py --runs W/dambreak2d_dp0.04 W/dambreak2d_dp0.02 \
+    /usr/bin/python3 studies/self_convergence.py --runs W/dambreak2d_dp0.04 W/dambreak2d_dp0.02 \
         W/dambreak2d_dp0.01 --times 0.25 0.5 0.75 --out O
 """
 import argparse

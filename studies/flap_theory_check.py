@@ -25,7 +25,7 @@ without building any bound potential (the solver builds one per pair of modes):
 and B = 0 fixes xi2. All integrals by Gauss-Legendre quadrature (graded towards the corner in
 x), none of the solver's closed forms.
 
-    /usr/bin/python3 bench/flap_theory_check.py        (about a minute)
+    /usr/bin/python3 studies/flap_theory_check.py        (about a minute)
 
 prints, for the flume of docs/WAVES.md (d = 0.3 m, H = 0.05 m, T = 1.8 and 1.4 s): the stroke
 with 0 (progressive modes only) to 400 evanescent modes, the free second harmonic a flap

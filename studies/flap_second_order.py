@@ -27,7 +27,7 @@ harmonic, which gives the free wave's complex amplitude in each run; with the pa
 strokes (read back from wavemaker_10.csv) the two runs give the flume's response to a 2 w
 stroke and the stroke that would leave no free second harmonic, to compare with the theory's.
 
-    bench/flap_second_order.py --work W --out docs/data/flap_second_order.csv --dp 0.0125
+    studies/flap_second_order.py --work W --out docs/data/flap_second_order.csv --dp 0.0125
 """
 import argparse
 import csv
@@ -40,7 +40,7 @@ import sys
 import numpy as np
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
+sys.path.insert(0, str(SOURCE_DIR / "scripts/pylib"))
 from runs import RunError, put_parameter, set_dp, set_level_gauges, set_parameter, water_lost  # noqa: E402
 from waveflume import read_level  # noqa: E402
 

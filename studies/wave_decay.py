@@ -8,7 +8,7 @@ coefh). Each gauge's wave height is the mean zero-up-crossing height over [--t0,
 has one row per variant with its relative error against the paddle's H at every gauge:
 where the height goes (at the paddle or along the way) and what each option costs.
 
-    bench/wave_decay.py --work W --out docs/data/wave_decay_dp0.02.csv --threads 1 \\
+    studies/wave_decay.py --work W --out docs/data/wave_decay_dp0.02.csv --threads 1 \\
         --variants base alpha001 noddt laminar laminar_ddt005 laminar_molteni laminar_h12 laminar_h15
 """
 import argparse
@@ -19,7 +19,7 @@ import subprocess
 import sys
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
+sys.path.insert(0, str(SOURCE_DIR / "scripts/pylib"))
 from runs import set_dp, set_level_gauges, set_parameter  # noqa: E402
 from waveflume import read_level, zero_upcrossing  # noqa: E402
 

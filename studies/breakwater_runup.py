@@ -12,7 +12,7 @@ at z = 0.5 m), runs it to --tmax, and reports over whole wave periods of [--t0, 
 
 A run that excluded fluid particles (run.json) is not analysed unless --max-lost allows it.
 
-    bench/breakwater_runup.py --work W --dp 0.01 --threads 2 [--offsets 0.01 0.02 0.05]
+    studies/breakwater_runup.py --work W --dp 0.01 --threads 2 [--offsets 0.01 0.02 0.05]
                               [--out runup.csv]
 """
 import argparse
@@ -26,7 +26,7 @@ import sys
 import numpy as np
 
 SOURCE_DIR = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(SOURCE_DIR / "tests/validation"))
+sys.path.insert(0, str(SOURCE_DIR / "scripts/pylib"))
 from runs import RunError, set_dp, set_parameter, water_lost  # noqa: E402
 from waveflume import read_level  # noqa: E402
 
