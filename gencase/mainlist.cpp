@@ -13,17 +13,23 @@
 namespace sph::gencase {
 namespace {
 
+/// The tokens of `text` between white space and the characters of `separators`.
+std::vector<std::string> tokens_of(const std::string& text, const char* separators = "|") {
+  std::string t = text;
+  for (char& ch : t) {
+    if (std::strchr(separators, ch)) ch = ' ';
+  }
+  std::istringstream in(t);
+  std::vector<std::string> out;
+  for (std::string s; in >> s;) out.push_back(s);
+  return out;
+}
+
 /// The `|`-separated lower-case tokens of an element's text.
 std::vector<std::string> tokens(const XmlElement* e) {
-  std::vector<std::string> out;
   std::string text = e && e->GetText() ? e->GetText() : "";
-  for (char& ch : text) {
-    if (ch == '|') ch = ' ';
-    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  }
-  std::istringstream in(text);
-  for (std::string t; in >> t;) out.push_back(t);
-  return out;
+  for (char& ch : text) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  return tokens_of(text);
 }
 
 const std::set<std::string>& not_yet_commands() {
@@ -388,17 +394,6 @@ class Interpreter {
     out.shapes = pending_;
     if (attr_bool_or(doc_, e, "reset", true)) pending_.clear();
     result_.shapeouts.push_back(std::move(out));
-  }
-
-  static std::vector<std::string> tokens_of(const std::string& text, const char* separators = "|") {
-    std::string t = text;
-    for (char& ch : t) {
-      if (std::strchr(separators, ch)) ch = ' ';
-    }
-    std::istringstream in(t);
-    std::vector<std::string> out;
-    for (std::string s; in >> s;) out.push_back(s);
-    return out;
   }
 
   struct ShapeMode {
