@@ -2,15 +2,19 @@
 add_subdirectory(motion)  # solver_motion: prescribed motion, wave paddles, damping
 add_library(solver_core STATIC
   state/particle_state.cpp
+  state/trace_field.cpp
   physics/interactor.cpp
   physics/interactor_shift.cpp
   physics/mdbc.cpp
   physics/shifting.cpp
   integrate/integrators.cpp
   run/simulation.cpp
+  run/exclusion.cpp
   # parallel: decomposition (Zoltan HSFC), migration, halo, redistribution by id
   parallel/decomposition.cpp
   parallel/exchange.cpp
+  parallel/ranks.cpp
+  parallel/load_balancer.cpp
   # gauges: swl and velocity gauges during the run (libsph/sampling)
   gauges/gauges.cpp
   # output: parts, parts.xdmf, excluded.h5 (its table: libsph io/excluded_file), checkpoint,

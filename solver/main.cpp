@@ -1,7 +1,6 @@
 // solver: runs a case's run directory (made by gencase) to TimeMax, on one process or on the
 // ranks of `mpirun -np N solver RUNDIR` (OpenMP threads inside each rank).
 
-#include <mpi.h>
 #if __has_include(<malloc.h>)
 #include <malloc.h>  // mallopt (glibc)
 #endif
@@ -11,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "solver/parallel/ranks.hpp"
 #include "solver/run/simulation.hpp"
 
 int main(int argc, char** argv) {
@@ -53,12 +53,10 @@ int main(int argc, char** argv) {
   if (tout > 0) o.tout = tout;
   o.balance_by_cost = weight == "cost";
 
-  int provided = 0;
-  MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
-  int rank = 0, size = 1;
-  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  sph::solver::start_mpi(&argc, &argv);
   o.comm = MPI_COMM_WORLD;
+  const sph::solver::Ranks world = sph::solver::Ranks::over(o.comm);
+  const int rank = world.rank(), size = world.size();
   // With several ranks a failure on one rank stops the whole job (MPI_Abort: the others may
   // be waiting in a collective call, and must not hang); the message names the rank.
   const std::string tool = size > 1 ? "solver (rank " + std::to_string(rank) + " of " + std::to_string(size) + ")"
@@ -66,12 +64,12 @@ int main(int argc, char** argv) {
   const int code = sph::run_guarded(tool.c_str(), [&]() {
     sph::solver::Simulation sim(o);
     const sph::solver::RunResult r = sim.run();
-    return r.exit_reason == "finished" || r.exit_reason == "step limit" ? sph::kExitOk : 5;
+    return r.exit_reason == "finished" || r.exit_reason == "step limit" ? sph::kExitOk : sph::kExitStopped;
   });
-  if (size > 1 && code != sph::kExitOk && code != 5) {
+  if (size > 1 && code != sph::kExitOk && code != sph::kExitStopped) {
     std::fflush(stderr);
-    MPI_Abort(MPI_COMM_WORLD, code);
+    sph::solver::abort_all_ranks(code);
   }
-  MPI_Finalize();
+  sph::solver::finish_mpi();
   return code;
 }

@@ -40,7 +40,8 @@ class IoError : public Error {
 };
 
 /// Exit codes shared by all tools.
-enum ExitCode : int { kExitOk = 0, kExitInput = 2, kExitIo = 3, kExitInternal = 4 };
+/// kExitStopped: the solver stopped the run early (PartsOutMax / MinFluidStop).
+enum ExitCode : int { kExitOk = 0, kExitInput = 2, kExitIo = 3, kExitInternal = 4, kExitStopped = 5 };
 
 /// Runs `body` and turns any exception into one "tool: error: ..." line on stderr and an exit code.
 template <class F>

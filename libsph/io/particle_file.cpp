@@ -160,9 +160,22 @@ void write_header(hid_t file, const ParticleFileHeader& h) {
     write_attribute(file, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, &value);
 }
 
+/// Memory and file (little-endian) types of an extra column's elements.
+std::pair<hid_t, hid_t> extra_types(ExtraColumn::Type t) {
+  switch (t) {
+    case ExtraColumn::Type::kF64: return {H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE};
+    case ExtraColumn::Type::kF32: return {H5T_NATIVE_FLOAT, H5T_IEEE_F32LE};
+    case ExtraColumn::Type::kU64: return {H5T_NATIVE_UINT64, H5T_STD_U64LE};
+    case ExtraColumn::Type::kU32: return {H5T_NATIVE_UINT32, H5T_STD_U32LE};
+    case ExtraColumn::Type::kU16: return {H5T_NATIVE_UINT16, H5T_STD_U16LE};
+    case ExtraColumn::Type::kU8: return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
+  }
+  return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
+}
+
 void write_contents(const std::string& temporary, const ParticleFileHeader& h,
                     const ParticleArrays& a, std::uint64_t offset, bool ids64, bool with_normal,
-                    const IoComm& comm) {
+                    std::span<const ExtraColumn> extra, const IoComm& comm) {
   H5Id file = h5::create_file(temporary, comm);
   write_header(file.get(), h);
   std::vector<std::uint32_t> id32;
@@ -185,6 +198,10 @@ void write_contents(const std::string& temporary, const ParticleFileHeader& h,
     h5::write_rows(file.get(), c.column, c.file_type, rows, c.data, comm);
   if (with_normal)
     h5::write_rows(file.get(), {"normal", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows, a.normal.data(), comm);
+  for (const ExtraColumn& c : extra) {
+    const auto [mem, stored] = extra_types(c.type);
+    h5::write_rows(file.get(), {c.name.c_str(), mem, c.width}, stored, rows, c.data, comm);
+  }
   check(file.close(), "cannot finish the file (disk full?)");
 }
 
@@ -401,11 +418,15 @@ ParticleArrays read_rows(const std::string& path, hid_t file, std::uint64_t tota
 }  // namespace
 
 void write_particle_file(const std::string& path, const ParticleFileHeader& header,
-                         const ParticleArrays& local, std::uint64_t offset, const IoComm& comm) {
+                         const ParticleArrays& local, std::uint64_t offset, const IoComm& comm,
+                         std::span<const ExtraColumn> extra) {
   h5::silence_errors();
   RankRows mine{};
   std::string problem = check_header(header);
   if (problem.empty()) problem = check_local_rows(local, offset, header.total(), mine);
+  for (const ExtraColumn& c : extra)
+    if (problem.empty() && c.data == nullptr && local.size() > 0)
+      problem = "the dataset '" + c.name + "' has no rows on this rank";
   problem = agree(comm, problem, true);
   if (!problem.empty()) throw IoError(path, "not written: " + problem);
   const std::vector<RankRows> all = gather_rows(comm, mine);
@@ -420,11 +441,20 @@ void write_particle_file(const std::string& path, const ParticleFileHeader& head
     throw IoError(path, "not written: some ranks hold normals (mDBC) and others do not");
   const std::string temporary = h5::shared_temporary_path(path, comm);  // one name for all ranks
   try {
-    write_contents(temporary, header, local, offset, needs_64bit_ids(all), any_normal, comm);
+    write_contents(temporary, header, local, offset, needs_64bit_ids(all), any_normal, extra, comm);
   } catch (const Failure& e) {
     problem = e.what();
   }
   h5::commit_collective(temporary, path, problem, comm);
+}
+
+RowSlab even_slab(std::uint64_t total, int rank, int ranks) {
+  __extension__ typedef unsigned __int128 Uint128;  // r T can pass 2^64
+  const auto at = [&](int r) {
+    return static_cast<std::uint64_t>(static_cast<Uint128>(total) * static_cast<unsigned>(r) /
+                                      static_cast<unsigned>(ranks));
+  };
+  return {at(rank), at(rank + 1) - at(rank)};
 }
 
 ParticleFileHeader read_particle_header(const std::string& path, const IoComm& comm) {

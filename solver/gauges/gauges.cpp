@@ -172,10 +172,8 @@ std::string GaugeSet::header(const GaugeDef& g) {
   return "time [s],swlx [m],swly [m],swlz [m]";
 }
 
-void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, MPI_Comm comm) {
-  int rank = 0, size = 1;
-  MPI_Comm_rank(comm, &rank);
-  MPI_Comm_size(comm, &size);
+void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, const Ranks& ranks) {
+  const int rank = ranks.rank();
   // The points of the due gauges that lie in this rank's blocks.
   std::vector<std::uint64_t> gauge_of, point_of;
   std::vector<Vec3> points;
@@ -214,22 +212,7 @@ void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, MPI_C
       m.press = samples[k].press;
     }
   }
-  std::vector<Sampled> all;
-  if (size == 1) {
-    all = std::move(mine);
-  } else {
-    const int bytes = static_cast<int>(mine.size() * sizeof(Sampled));
-    std::vector<int> counts(size), at(size, 0);
-    MPI_Gather(&bytes, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-    int total = 0;
-    if (rank == 0)
-      for (int q = 0; q < size; ++q) {
-        at[q] = total;
-        total += counts[q];
-      }
-    all.resize(static_cast<std::size_t>(total) / sizeof(Sampled));
-    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, 0, comm);
-  }
+  const std::vector<Sampled> all = ranks.gather_to_root(std::span<const Sampled>(mine));
   for (std::size_t k : due) {
     Gauge& g = gauges_[k];
     while (g.next_compute <= t * (1 + 1e-12)) {

@@ -15,8 +15,6 @@
 // rank 0, which writes the files. The sums run in particle-id order (libsph/sampling), so the
 // results are the same for any number of ranks.
 
-#include <mpi.h>
-
 #include <limits>
 #include <string>
 #include <vector>
@@ -26,6 +24,7 @@
 #include "io/particle_arrays.hpp"
 #include "sampling/free_surface.hpp"
 #include "sampling/sample_types.hpp"
+#include "solver/parallel/ranks.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/state/particle_state.hpp"
 
@@ -65,7 +64,7 @@ class GaugeSet {
   bool due(double t) const;
   /// Collective: computes the gauges due at t from the rows of `s` (owned and halo), each rank
   /// the points of its blocks, and keeps the results on rank 0.
-  void compute(double t, const ParticleState& s, Decomposition& d, MPI_Comm comm);
+  void compute(double t, const ParticleState& s, Decomposition& d, const Ranks& ranks);
   /// Rank 0: rewrites RUNDIR/gauges/NAME.csv with every row so far (atomically).
   void write(const std::string& rundir) const;
   /// On restart from a checkpoint whose last step started at t_previous: takes back the rows

@@ -5,7 +5,7 @@
 
 namespace sph::solver {
 namespace {
-constexpr std::uint8_t kFluid = 3;
+constexpr auto kFluid = static_cast<std::uint8_t>(ParticleType::kFluid);
 }
 
 void allocate_history(ParticleState& s, int step_algorithm) {
@@ -16,8 +16,9 @@ void allocate_history(ParticleState& s, int step_algorithm) {
   }
   s.vel_prev = s.vel;
   s.rho_prev = s.rho;
-  s.has_pos_prev = step_algorithm == 2;
-  s.has_vel_rho_prev = true;
+  s.set_has(Field::pos_prev, step_algorithm == 2);
+  s.set_has(Field::vel_prev, true);
+  s.set_has(Field::rho_prev, true);
 }
 
 void symplectic_predictor(ParticleState& s, const Derivatives& d, double dt, float rho0) {

@@ -14,6 +14,7 @@
 #include "io/hdf5_util.hpp"
 #include "io/particle_file.hpp"
 #include "solver/output/excluded_io.hpp"
+#include "solver/parallel/ranks.hpp"
 #include "solver/output/run_output.hpp"
 #include "solver/output/type_counts.hpp"
 
@@ -37,32 +38,73 @@ std::vector<std::uint64_t> id_order(const ParticleState& s) {
   return order;
 }
 
-/// The integrator history arrays, in the order of the datasets.
-struct HistoryFlags {
-  bool pos_prev = false, vel_prev = false, rho_prev = false, tau = false, normal = false;
+/// HDF5 types of a field's elements: in memory, in the file (little-endian), and what a
+/// dataset read back may hold.
+template <class T>
+struct H5Types;
+template <>
+struct H5Types<double> {
+  static hid_t mem() { return H5T_NATIVE_DOUBLE; }
+  static hid_t file() { return H5T_IEEE_F64LE; }
+  static constexpr h5::Expect expect{H5T_FLOAT, false, 8};
+};
+template <>
+struct H5Types<float> {
+  static hid_t mem() { return H5T_NATIVE_FLOAT; }
+  static hid_t file() { return H5T_IEEE_F32LE; }
+  static constexpr h5::Expect expect{H5T_FLOAT, false, 4};
+};
+template <>
+struct H5Types<std::uint64_t> {
+  static hid_t mem() { return H5T_NATIVE_UINT64; }
+  static hid_t file() { return H5T_STD_U64LE; }
+  static constexpr h5::Expect expect{H5T_INTEGER, true, 8};
+};
+template <>
+struct H5Types<std::uint32_t> {
+  static hid_t mem() { return H5T_NATIVE_UINT32; }
+  static hid_t file() { return H5T_STD_U32LE; }
+  static constexpr h5::Expect expect{H5T_INTEGER, true, 4};
+};
+template <>
+struct H5Types<std::uint16_t> {
+  static hid_t mem() { return H5T_NATIVE_UINT16; }
+  static hid_t file() { return H5T_STD_U16LE; }
+  static constexpr h5::Expect expect{H5T_INTEGER, true, 2};
+};
+template <>
+struct H5Types<std::uint8_t> {
+  static hid_t mem() { return H5T_NATIVE_UINT8; }
+  static hid_t file() { return H5T_STD_U8LE; }
+  static constexpr h5::Expect expect{H5T_INTEGER, true, 1};
 };
 
+/// The fields with a dataset of their own in the checkpoint (role kCheckpoint), by Field:
+/// whether each is allocated.
+using HistoryFlags = std::array<bool, kFieldCount>;
+
 HistoryFlags allocated_history(const ParticleState& s) {
-  return {!s.pos_prev.empty(), !s.vel_prev.empty(), !s.rho_prev.empty(), s.has_tau, s.has_normal};
+  HistoryFlags h{};
+  for_each_field(s, [&](auto def, const auto& v) {
+    if (def.roles & kCheckpoint) h[static_cast<int>(def.field)] = s.has(def.field) || !v.empty();
+  });
+  return h;
 }
 
 /// The history arrays allocated on any rank; `problem` says when a rank with rows lacks one.
 HistoryFlags history_on_any_rank(const ParticleState& s, const IoComm& comm, std::string& problem) {
   const HistoryFlags mine = allocated_history(s);
   if (!comm.parallel) return mine;
-  int any[5] = {mine.pos_prev, mine.vel_prev, mine.rho_prev, mine.tau, mine.normal};
-  MPI_Allreduce(MPI_IN_PLACE, any, 5, MPI_INT, MPI_MAX, comm.comm);
-  const HistoryFlags all{any[0] != 0, any[1] != 0, any[2] != 0, any[3] != 0, any[4] != 0};
+  std::array<int, kFieldCount> any{};
+  for (int k = 0; k < kFieldCount; ++k) any[k] = mine[k];
+  Ranks::of(comm).max(std::span<int>(any));
+  HistoryFlags all{};
   // A rank without rows cannot tell an allocated empty array from none: it needs no check.
-  const auto lacks = [&](bool anywhere, bool here, const char* name) {
-    if (problem.empty() && anywhere && !here && s.owned > 0)
-      problem = std::string(name) + " is allocated on other ranks but not on this one";
-  };
-  lacks(all.pos_prev, mine.pos_prev, "pos_prev");
-  lacks(all.vel_prev, mine.vel_prev, "vel_prev");
-  lacks(all.rho_prev, mine.rho_prev, "rho_prev");
-  lacks(all.tau, mine.tau, "sps_tau");
-  lacks(all.normal, mine.normal, "normal");
+  for (int k = 0; k < kFieldCount; ++k) {
+    all[k] = any[k] != 0;
+    if (problem.empty() && all[k] && !mine[k] && s.owned > 0)
+      problem = std::string(kFieldNames[k]) + " is allocated on other ranks but not on this one";
+  }
   return all;
 }
 
@@ -87,24 +129,18 @@ const T* in_id_order(const std::vector<T>& v, const std::vector<std::uint64_t>& 
   return scratch.data();
 }
 
-/// Why `s` cannot be checkpointed ("" when it can): every array must hold the owned rows.
+/// Why `s` cannot be checkpointed ("" when it can): every array must hold the owned rows (the
+/// optional ones, when they hold anything).
 std::string check_state(const ParticleState& s) {
-  const auto short_of = [&](const char* name, std::size_t got, std::size_t per_row,
-                            bool optional) -> std::string {
-    if ((optional && got == 0) || got >= per_row * s.owned) return {};
-    return std::string(name) + " holds " + std::to_string(got) + " values, fewer than the " +
-           std::to_string(per_row * s.owned) + " of " + std::to_string(s.owned) + " owned rows";
-  };
-  for (const std::string& problem :
-       {short_of("id", s.id.size(), 1, false), short_of("type", s.type.size(), 1, false),
-        short_of("mk", s.mk.size(), 1, false), short_of("pos", s.pos.size(), 3, false),
-        short_of("vel", s.vel.size(), 3, false), short_of("rho", s.rho.size(), 1, false),
-        short_of("pos_prev", s.pos_prev.size(), 3, true),
-        short_of("vel_prev", s.vel_prev.size(), 3, true),
-        short_of("rho_prev", s.rho_prev.size(), 1, true),
-        short_of("sps_tau", s.tau.size(), 6, true), short_of("normal", s.normal.size(), 3, true)})
-    if (!problem.empty()) return problem;
-  return {};
+  std::string problem;
+  for_each_field(s, [&](auto def, const auto& v) {
+    const bool optional = (def.roles & kFileColumn) == 0;
+    if (!problem.empty() || (optional && v.empty()) || v.size() >= def.width * s.owned) return;
+    problem = std::string(field_name(def.field)) + " holds " + std::to_string(v.size()) +
+              " values, fewer than the " + std::to_string(def.width * s.owned) + " of " +
+              std::to_string(s.owned) + " owned rows";
+  });
+  return problem;
 }
 
 /// The particle datasets' rows in id order, copied (the solver's states are in id order
@@ -125,8 +161,6 @@ void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64
                   HistoryFlags history, h5::Rows rows, const IoComm& comm) {
   const ParticleState& s = c.state;
   const bool in_order = is_identity(order);
-  std::vector<double> scratch_d;
-  std::vector<float> scratch_f;
   h5::write_attribute(file, "checkpoint_version", H5T_STD_I32LE, H5T_NATIVE_INT,
                       &kCheckpointVersion);
   h5::write_attribute(file, "next_part", H5T_STD_I32LE, H5T_NATIVE_INT, &c.next_part);
@@ -136,22 +170,17 @@ void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64
   h5::write_attribute(file, "dt_previous", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &c.dt_previous);
   h5::write_attribute(file, "dt_clamped", H5T_STD_U64LE, H5T_NATIVE_UINT64, &c.dt_clamped);
   // A rank without rows may have an empty array where the others have one: it writes none.
-  if (history.pos_prev)
-    h5::write_rows(file, {"pos_prev", H5T_NATIVE_DOUBLE, 3}, H5T_IEEE_F64LE, rows,
-                   in_id_order<double, 3>(s.pos_prev, order, in_order, scratch_d), comm);
-  if (history.vel_prev)
-    h5::write_rows(file, {"vel_prev", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows,
-                   in_id_order<float, 3>(s.vel_prev, order, in_order, scratch_f), comm);
-  if (history.rho_prev)
-    h5::write_rows(file, {"rho_prev", H5T_NATIVE_FLOAT, 1}, H5T_IEEE_F32LE, rows,
-                   in_id_order<float, 1>(s.rho_prev, order, in_order, scratch_f), comm);
-  if (history.tau)
-    h5::write_rows(file, {"sps_tau", H5T_NATIVE_FLOAT, 6}, H5T_IEEE_F32LE, rows,
-                   in_id_order<float, 6>(s.tau, order, in_order, scratch_f), comm);
-  // mDBC's normals under the name initial.h5 gives them: the particle reader takes them back.
-  if (history.normal)
-    h5::write_rows(file, {"normal", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows,
-                   in_id_order<float, 3>(s.normal, order, in_order, scratch_f), comm);
+  // mDBC's normals go under the name initial.h5 gives them: the particle reader takes them back.
+  for_each_field(s, [&](auto def, const auto& v) {
+    using T = typename decltype(def)::type;
+    if constexpr ((def.roles & kCheckpoint) != 0) {
+      if (!history[static_cast<int>(def.field)]) return;
+      std::vector<T> scratch;
+      h5::write_rows(file, {field_name(def.field), H5Types<T>::mem(), def.width},
+                     H5Types<T>::file(), rows,
+                     in_id_order<T, def.width>(v, order, in_order, scratch), comm);
+    }
+  });
   h5::Id group = h5::create_group(file, "excluded");
   write_excluded_table(group.get(), c.excluded, comm);
 }
@@ -175,36 +204,23 @@ void read_extras(hid_t file, Checkpoint& c, h5::Rows rows, const IoComm& comm) {
                      "root ");
   h5::read_attribute(file, "dt_previous", H5T_FLOAT, H5T_NATIVE_DOUBLE, &c.dt_previous, "root ");
   h5::read_attribute(file, "dt_clamped", H5T_INTEGER, H5T_NATIVE_UINT64, &c.dt_clamped, "root ");
+  // The fields with a dataset of their own; those the particle part gave already (mDBC's
+  // normals) are not read twice.
   ParticleState& s = c.state;
-  if (h5::exists(file, "pos_prev"))
-    h5::read_rows(file, {"pos_prev", H5T_NATIVE_DOUBLE, 3}, {H5T_FLOAT, false, 8}, rows, s.pos_prev,
-                  comm);
-  if (h5::exists(file, "vel_prev"))
-    h5::read_rows(file, {"vel_prev", H5T_NATIVE_FLOAT, 3}, {H5T_FLOAT, false, 4}, rows, s.vel_prev,
-                  comm);
-  if (h5::exists(file, "rho_prev"))
-    h5::read_rows(file, {"rho_prev", H5T_NATIVE_FLOAT, 1}, {H5T_FLOAT, false, 4}, rows, s.rho_prev,
-                  comm);
-  if (h5::exists(file, "sps_tau")) {
-    h5::read_rows(file, {"sps_tau", H5T_NATIVE_FLOAT, 6}, {H5T_FLOAT, false, 4}, rows, s.tau, comm);
-    s.has_tau = true;
-  }
+  for_each_field(s, [&](auto def, auto& v) {
+    using T = typename decltype(def)::type;
+    if constexpr ((def.roles & kCheckpoint) != 0) {
+      const char* name = field_name(def.field);
+      if (s.has(def.field) || !h5::exists(file, name)) return;
+      h5::read_rows(file, {name, H5Types<T>::mem(), def.width}, H5Types<T>::expect, rows, v, comm);
+      s.set_has(def.field, true);
+    }
+  });
   if (!h5::exists(file, "excluded")) throw h5::H5Failure("group 'excluded' is missing");
   h5::Id group(h5::check_id(H5Gopen2(file, "excluded", H5P_DEFAULT),
                             "cannot open group 'excluded' (is it a group?)"),
                H5Gclose);
   c.excluded = read_excluded_table(group.get(), "group 'excluded': ", comm);
-}
-
-/// Rows [r T / N, (r + 1) T / N) of the T rows, for rank r of N.
-RowSlab even_slab(std::uint64_t total, int rank, int ranks) {
-  // floor(r T / N) without forming r T, which can pass 2^64.
-  const auto start = [&](std::uint64_t r) {
-    const std::uint64_t n = static_cast<std::uint64_t>(ranks);
-    return r * (total / n) + r * (total % n) / n;
-  };
-  const std::uint64_t first = start(rank), end = start(rank + 1);
-  return {first, end - first};
 }
 
 }  // namespace
@@ -237,9 +253,7 @@ void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
   const std::string lists = excluded_lists_differ(c.excluded, comm);  // the same on every rank
   if (problem.empty()) problem = lists;
   if (!problem.empty()) throw IoError(path, "not written: " + problem);
-  if (comm.parallel)
-    MPI_Allreduce(MPI_IN_PLACE, header.counts.data(), kParticleTypeCount, MPI_UINT64_T, MPI_SUM,
-                  comm.comm);
+  Ranks::of(comm).sum(std::span<std::uint64_t>(header.counts));
 
   // The particle part goes through the particle-file writer onto the temporary name, the rest
   // is added to it there, and only the complete file is renamed onto checkpoint.h5.
@@ -265,14 +279,10 @@ void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
 Checkpoint read_checkpoint(const std::string& rundir, ParticleFileHeader* header,
                            const IoComm& comm) {
   const std::string path = checkpoint_path(rundir);
-  int rank = 0, ranks = 1;
-  if (comm.parallel) {
-    MPI_Comm_rank(comm.comm, &rank);
-    MPI_Comm_size(comm.comm, &ranks);
-  }
+  const Ranks ranks = Ranks::of(comm);
   // Both validate the particle part as any particle file; an IoError names the file.
   const ParticleFileHeader h = read_particle_header(path, comm);
-  const RowSlab slab = even_slab(h.total(), rank, ranks);
+  const RowSlab slab = even_slab(h.total(), ranks.rank(), ranks.size());
   Checkpoint c;
   c.time = h.time;
   c.step = h.step;

@@ -21,6 +21,7 @@
 #include "io/part_names.hpp"
 #include "io/particle_file.hpp"
 #include "solver/output/excluded_io.hpp"
+#include "solver/parallel/ranks.hpp"
 #include "solver/output/run_output.hpp"
 #include "solver/output/type_counts.hpp"
 
@@ -131,17 +132,13 @@ void PartWriter::share_scan() {
 
 void PartWriter::write(int index, double time, std::int64_t step, const ParticleState& s) {
   const ParticleArrays rows = arrays_in_id_order(s);
-  std::uint64_t offset = 0;  // the rows of the lower ranks come first
-  if (comm_.parallel) {
-    const std::uint64_t count = rows.size();
-    MPI_Exscan(&count, &offset, 1, MPI_UINT64_T, MPI_SUM, comm_.comm);
-    if (h5::rank_of(comm_) == 0) offset = 0;  // MPI_Exscan leaves rank 0's result undefined
-  }
+  // The rows of the lower ranks come first.
+  const std::uint64_t offset = Ranks::of(comm_).exclusive_sum(rows.size());
   write_rows(index, time, step, rows, offset);
 }
 
 void PartWriter::write_rows(int index, double time, std::int64_t step, const ParticleArrays& slab,
-                            std::uint64_t offset) {
+                            std::uint64_t offset, std::span<const ExtraColumn> extra) {
   const std::string path = (fs::path(rundir_) / "parts" / part_file_name(index)).string();
   ParticleFileHeader header = base_;
   header.time = time;
@@ -153,12 +150,10 @@ void PartWriter::write_rows(int index, double time, std::int64_t step, const Par
   if (!problem.empty()) throw IoError(path, "not written: " + problem);
   // The writer stores ids in 32 bits unless the largest needs more (docs/FORMATS.md).
   std::uint64_t max_id = slab.id.empty() ? 0 : slab.id.back();
-  if (comm_.parallel) {
-    MPI_Allreduce(MPI_IN_PLACE, header.counts.data(), kParticleTypeCount, MPI_UINT64_T, MPI_SUM,
-                  comm_.comm);
-    MPI_Allreduce(MPI_IN_PLACE, &max_id, 1, MPI_UINT64_T, MPI_MAX, comm_.comm);
-  }
-  write_particle_file(path, header, slab, offset, comm_);  // throws on every rank together
+  const Ranks ranks = Ranks::of(comm_);
+  ranks.sum(std::span<std::uint64_t>(header.counts));
+  max_id = ranks.max(max_id);
+  write_particle_file(path, header, slab, offset, comm_, extra);  // throws on every rank together
 
   const bool wide = max_id > std::numeric_limits<std::uint32_t>::max();
   const Entry entry{index, time, header.total(), header.dim, wide ? 8 : 4};
@@ -169,6 +164,33 @@ void PartWriter::write_rows(int index, double time, std::int64_t step, const Par
   else
     entries_.insert(at, entry);
   update_index();
+}
+
+namespace {
+template <class T>
+constexpr ExtraColumn::Type extra_type() {
+  if constexpr (std::is_same_v<T, double>) return ExtraColumn::Type::kF64;
+  if constexpr (std::is_same_v<T, float>) return ExtraColumn::Type::kF32;
+  if constexpr (std::is_same_v<T, std::uint64_t>) return ExtraColumn::Type::kU64;
+  if constexpr (std::is_same_v<T, std::uint32_t>) return ExtraColumn::Type::kU32;
+  if constexpr (std::is_same_v<T, std::uint16_t>) return ExtraColumn::Type::kU16;
+  if constexpr (std::is_same_v<T, std::uint8_t>) return ExtraColumn::Type::kU8;
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, float> ||
+                std::is_same_v<T, std::uint64_t> || std::is_same_v<T, std::uint32_t> ||
+                std::is_same_v<T, std::uint16_t> || std::is_same_v<T, std::uint8_t>);
+}
+}  // namespace
+
+std::vector<ExtraColumn> part_columns(const ParticleState& s) {
+  std::vector<ExtraColumn> columns;
+  for_each_field(s, [&](auto def, const auto& v) {
+    using T = typename decltype(def)::type;
+    if constexpr ((def.roles & kPart) != 0 && (def.roles & kFileColumn) == 0) {
+      if (s.has(def.field))
+        columns.push_back({field_name(def.field), extra_type<T>(), def.width, v.data()});
+    }
+  });
+  return columns;
 }
 
 void PartWriter::write_excluded(const std::vector<ExcludedParticle>& excluded) {

@@ -9,12 +9,14 @@
 // reach every rank together. The files hold the same bytes for any number of ranks.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "io/io_comm.hpp"
 #include "io/particle_arrays.hpp"
+#include "io/particle_file.hpp"
 #include "solver/output/excluded.hpp"
 #include "solver/state/particle_state.hpp"
 
@@ -38,8 +40,10 @@ class PartWriter {
   /// Collective: this rank's slab of the particles, rows already in id order, which are rows
   /// [offset, offset + slab.size()) of the file; the ranks' slabs tile [0, total) in rank order.
   /// The header counts per type are the sums over the ranks. parts.xdmf is written by rank 0.
+  /// `extra`: datasets beside the particle columns, this rank's rows of them (the same list
+  /// on every rank; part_columns() gives the state's fields of role kPart).
   void write_rows(int index, double time, std::int64_t step, const ParticleArrays& slab,
-                  std::uint64_t offset);
+                  std::uint64_t offset, std::span<const ExtraColumn> extra = {});
   /// Rewrites parts/excluded.h5 with every particle excluded so far. In parallel every rank
   /// passes the same complete list (checked), and it is written once.
   void write_excluded(const std::vector<ExcludedParticle>& excluded);
@@ -68,6 +72,10 @@ class PartWriter {
   void update_index() const;  ///< rank 0 rewrites parts.xdmf (removes it when no part is left)
   std::string xdmf_text() const;
 };
+
+/// The fields of role kPart that `s` holds beyond the particle files' columns, as extra
+/// datasets of a part (pointing into `s`'s arrays, which must outlive them).
+std::vector<ExtraColumn> part_columns(const ParticleState& s);
 
 /// The complete state needed to continue a run bit for bit.
 struct Checkpoint {

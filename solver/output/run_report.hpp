@@ -57,7 +57,7 @@ struct RunSummary {
   int shifting = 0;                  ///< Parameters::shifting
   std::uint64_t shift_moved = 0;     ///< shifting: fluid particle-moves with a displacement
   std::uint64_t shift_capped = 0;    ///< shifting: of those, the ones capped at 0.1 dp
-  std::string exit_reason;  ///< "finished", "parts out limit", "unstable: ...", "signal"
+  std::string exit_reason;  ///< "finished", "step limit", "parts out limit"
   std::string kernel, viscosity, density_diffusion, integrator;
   int rebalances = 0;
   double halo_passes_hidden = 0;  ///< fraction of passes whose halo had arrived when interior work ended

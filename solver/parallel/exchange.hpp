@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "solver/parallel/decomposition.hpp"
+#include "solver/state/particle_records.hpp"
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
@@ -49,16 +50,20 @@ class Halo {
   /// blocks of a foreign block): with the halo, what the border pass needs.
   const std::vector<std::uint8_t>& near_border() const { return near_; }
 
-  /// Starts sending the planned rows (pos, vel, rho, type, id; tau with SPS viscosity; the
-  /// normal when carry_normals is set) and receiving the others'.
+  /// Starts sending the planned rows' fields of role kHaloFull that the state holds (pos, vel,
+  /// rho, type, id; tau with SPS viscosity), and those carry() adds, and receiving the others'.
   void post_full(const ParticleState& s);
-  /// The full exchange carries each row's mDBC normal too (the no-penetration condition reads
-  /// the halo's walls). The state must have normals.
-  void carry_normals(bool on) { carry_normals_ = on; }
+  /// The full exchange carries field `f` too, when the state holds it (the no-penetration
+  /// condition reads the halo's mDBC normals).
+  void carry(Field f, bool on) {
+    std::erase(carried_, f);
+    if (on) carried_.push_back(f);
+  }
   /// Waits for post_full's messages and appends the received particles to `s` as halo rows
   /// (rows [owned, owned + halo_size())), by source rank. Returns the seconds spent waiting.
   double finish_full(ParticleState& s);
-  /// Starts sending the same rows' pos, vel and rho (and tau) again (after the predictor).
+  /// Starts sending the same rows' fields of role kHaloRefresh again (after the predictor):
+  /// pos, vel, rho (and tau).
   void post_refresh(const ParticleState& s);
   /// Waits and overwrites the halo rows of `s` in place. Returns the seconds spent waiting.
   double finish_refresh(ParticleState& s);
@@ -81,7 +86,7 @@ class Halo {
   std::vector<std::uint8_t> border_, near_;
   std::vector<unsigned char> send_buf_, recv_buf_;
   std::vector<MPI_Request> requests_;
-  bool carry_normals_ = false;
+  std::vector<Field> carried_;
   // The ranks other than this one adjacent to a block: cached until the partition changes.
   std::unordered_map<std::uint64_t, std::vector<int>> foreign_;
   std::unordered_map<std::uint64_t, bool> near_block_;
@@ -89,13 +94,15 @@ class Halo {
   int cached_partition_ = -1;
   const std::vector<int>& foreign_ranks(std::uint64_t block, Decomposition& d);
   void post(const ParticleState& s, bool full);
+  RecordLayout layout(const ParticleState& s, bool full) const;
 };
 
-/// The owned particles of `s` (with their history when `s` has it and with_history), moved to the rank that
-/// holds their id range: rank r of N gets ids [r id_end / N, (r + 1) id_end / N), sorted by id.
-/// `offset` receives the first row of this rank's slab in the id-ordered file. `s` itself is
+/// The owned particles of `s`, with the fields it holds whose roles meet `roles` (kMigrated:
+/// all, for a checkpoint; kPart: those of the part files), moved to the rank that holds their
+/// id range: rank r of N gets ids [r id_end / N, (r + 1) id_end / N), sorted by id. `offset`
+/// receives the first row of this rank's slab in the id-ordered file. `s` itself is
 /// unchanged. Collective.
 ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, MPI_Comm comm,
-                                 std::uint64_t* offset, bool with_history = true);
+                                 std::uint64_t* offset, unsigned roles = kMigrated);
 
 }  // namespace sph::solver

@@ -96,7 +96,7 @@ struct HotParticles {
                                s.rho[r],
                                eos.pressure(s.rho[r]),
                                1.0f / s.rho[r],
-                               s.type[r] == 3 ? 0.0f : 1.0f,
+                               s.type[r] == static_cast<std::uint8_t>(ParticleType::kFluid) ? 0.0f : 1.0f,
                                0.0f};
     }
   }

@@ -1,6 +1,6 @@
 #pragma once
-// The one interaction loop: for every owned particle, sums over its neighbours in the
-// 3^dim surrounding cells (gather form: each particle writes only itself, no atomics) the
+// The one interaction loop: for every owned particle, sums over its neighbours in the cells
+// of h within two cells of its own, 5^dim of them (gather form: each particle writes only itself, no atomics) the
 // continuity equation, density diffusion, pressure gradient and viscosity of weakly
 // compressible SPH with dynamic boundaries, the DualSPHysics formulation:
 //   drho_a/dt = sum_b m_b v_ab . grad_a W_ab  +  D_a                                  (continuity)

@@ -31,7 +31,7 @@ class InteractorImpl final : public Interactor {
     // grid's on every rank, so a particle's float coordinates are the same everywhere.
     const Vec3 origin = cells.grid().origin;
     if constexpr (Viscosity::kSps) {
-      if (!s.has_tau) throw Error("Interactor::load: SPS viscosity needs the particles' tau (ParticleState::has_tau)");
+      if (!s.has(Field::tau)) throw Error("Interactor::load: SPS viscosity needs the particles' tau (ParticleState::has(Field::tau))");
     }
     release();
     loaded_.emplace(*scratch_);

@@ -427,10 +427,10 @@ std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span
 std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
                                   std::span<const std::uint32_t> targets, const MdbcSettings& settings, bool verlet,
                                   ScratchArena& scratch) {
-  if (!s.has_normal || s.normal.size() < s.pos.size())
+  if (!s.has(Field::normal) || s.normal.size() < s.pos.size())
     throw Error("the no-penetration condition needs the normal of every row the cell list holds (" +
                 std::to_string(s.pos.size() / 3) + " rows, " + std::to_string(s.normal.size() / 3) +
-                " normals): the halo must carry them (Halo::carry_normals)");
+                " normals): the halo must carry them (Halo::carry)");
   if (settings.dim == 2)
     return settings.cubic ? no_penetration<CubicSplineKernel<2, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch)
                           : no_penetration<WendlandKernel<2, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch);
@@ -494,7 +494,7 @@ void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal,
 MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
                        std::span<const std::uint32_t> targets, const MdbcSettings& settings, ScratchArena& scratch,
                        std::span<const float> wall_vel) {
-  if (!s.has_normal || s.normal.size() < 3 * s.owned) return {};
+  if (!s.has(Field::normal) || s.normal.size() < 3 * s.owned) return {};
   if (settings.slip_mode != 1) {
     if (s.vel.size() < s.pos.size())
       throw Error("mDBC slip mode " + std::to_string(settings.slip_mode) + " needs every row's velocity (" +

@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <limits>
-#include <unordered_map>
 
 #include "case/case_reader.hpp"
 #include "core/error.hpp"
@@ -19,13 +18,13 @@
 #include "solver/integrate/integrators.hpp"
 #include "solver/output/run_output.hpp"
 #include "solver/output/run_report.hpp"
+#include "solver/parallel/ranks.hpp"
+#include "solver/run/exclusion.hpp"
+#include "solver/state/trace_field.hpp"
 
 namespace sph::solver {
 namespace {
 
-__extension__ typedef unsigned __int128 Uint128;  // exact products of 64-bit counts
-
-constexpr std::uint8_t kFluid = 3;
 
 std::string format(const char* fmt, auto... args) {
   char buf[512];
@@ -33,43 +32,11 @@ std::string format(const char* fmt, auto... args) {
   return buf;
 }
 
-/// The particle file arrays of a state's owned rows (moved out of it).
-/// Rank r of n reads rows [r T / n, (r + 1) T / n).
-RowSlab even_slab(std::uint64_t total, int rank, int ranks) {
-  const auto at = [&](int r) {
-    return static_cast<std::uint64_t>(static_cast<Uint128>(total) * static_cast<unsigned>(r) /
-                                      static_cast<unsigned>(ranks));
-  };
-  return {at(rank), at(rank + 1) - at(rank)};
-}
-
-/// A Simulation made by a program that did not start MPI (a test, a library user) runs as a
-/// single-rank MPI program: MPI starts here and finishes at exit.
-void ensure_mpi() {
-  int started = 0;
-  MPI_Initialized(&started);
-  if (started) return;
-  int provided = 0;
-  MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
-  std::atexit([] {
-    int finished = 0;
-    MPI_Finalized(&finished);
-    if (!finished) MPI_Finalize();
-  });
-}
-
-/// The maximum and the sum of `v` over the ranks of `comm` (both order-independent).
+/// The maximum and the sum of `v` over the ranks (both order-independent: v is a count, or
+/// a load made of whole particles and neighbour counts).
 template <class T>
-std::array<T, 2> max_and_sum(T v, MPI_Comm comm) {
-  std::array<T, 2> f{v, v};
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  if (ranks == 1) return f;
-  const MPI_Datatype type = std::is_same_v<T, double> ? MPI_DOUBLE : MPI_UINT64_T;
-  static_assert(std::is_same_v<T, double> || std::is_same_v<T, std::uint64_t>);
-  MPI_Allreduce(MPI_IN_PLACE, &f[0], 1, type, MPI_MAX, comm);
-  MPI_Allreduce(MPI_IN_PLACE, &f[1], 1, type, MPI_SUM, comm);
-  return f;
+std::array<T, 2> max_and_sum(T v, const Ranks& ranks) {
+  return {ranks.max(v), ranks.sum(v)};
 }
 
 }  // namespace
@@ -87,9 +54,13 @@ double DtRule::compute(const Derivatives& d, bool* clamped) const {
   return dt;
 }
 
-Simulation::Simulation(const RunOptions& options) : options_(options), comm_((ensure_mpi(), options.comm)) {
-  MPI_Comm_rank(comm_, &rank_);
-  MPI_Comm_size(comm_, &ranks_);
+Simulation::Simulation(const RunOptions& options)
+    : options_(options),
+      comm_((ensure_mpi(), options.comm)),
+      peers_(Ranks::over(comm_)),
+      balancer_(comm_, options.balance_tolerance, options.balance_interval, options.balance_by_cost) {
+  rank_ = peers_.rank();
+  ranks_ = peers_.size();
   figures_.rank = rank_;
   if (const char* fault = std::getenv("BREAKWATER_FAULT")) {
     long long r = -1, st = -1;
@@ -105,16 +76,30 @@ Simulation::Simulation(const RunOptions& options) : options_(options), comm_((en
 
 Simulation::~Simulation() = default;
 
+std::string Simulation::case_path() const { return (std::filesystem::path(options_.rundir) / "case.xml").string(); }
+std::string Simulation::initial_path() const {
+  return (std::filesystem::path(options_.rundir) / "initial.h5").string();
+}
+
 void Simulation::load() {
+  load_case();
+  load_particles();
+  const double normal_max = set_up_mdbc();
+  set_up_trace();
+  set_up_decomposition(normal_max);
+  set_up_pass_state();
+  set_up_motion_and_gauges();
+  balancer_.start_at(step_);
+}
+
+void Simulation::load_case() {
   namespace fs = std::filesystem;
-  const std::string case_path = (fs::path(options_.rundir) / "case.xml").string();
-  const std::string initial_path = (fs::path(options_.rundir) / "initial.h5").string();
+  const std::string case_path = this->case_path(), initial_path = this->initial_path();
   if (!fs::exists(case_path)) {
     throw IoError(case_path, "no case.xml in the run directory; make it with gencase CASE_Def.xml " + options_.rundir);
   }
   case_ = read_case_file(case_path);
-  const IoComm io = IoComm::over(comm_);
-  header_ = read_particle_header(initial_path, io);
+  header_ = read_particle_header(initial_path, peers_.io());
   initial_fluid_ = header_.counts[3];
   if (initial_fluid_ == 0) throw IoError(initial_path, "holds no fluid particles");
   // The resolved case gives every constant; the particle file's extent does not change them.
@@ -124,16 +109,19 @@ void Simulation::load() {
     throw IoError(initial_path, "does not match case.xml (h or dimension differ); run gencase again");
   }
   const SimulationDomain& d = case_.domain;
+  std::array<Vec3, 2>& domain = exclusion_rule_.domain;
+  exclusion_rule_.rho_min = case_.parameters.rhop_out_min;
+  exclusion_rule_.rho_max = case_.parameters.rhop_out_max;
   for (int a = 0; a < 3; ++a) {
     if (d.posmin[a].relative || d.posmax[a].relative) {
       throw IoError(case_path, "the simulation domain is not resolved (it still says \"default\"): this case.xml was not written by gencase");
     }
-    domain_[0][a] = d.posmin[a].absolute;
-    domain_[1][a] = d.posmax[a].absolute;
+    domain[0][a] = d.posmin[a].absolute;
+    domain[1][a] = d.posmax[a].absolute;
   }
   if (constants_.dim == 2) {
-    domain_[0].y = -1e300;  // the plane: y plays no part
-    domain_[1].y = 1e300;
+    domain[0].y = -1e300;  // the plane: y plays no part
+    domain[1].y = 1e300;
   }
   time_max_ = options_.tmax.value_or(case_.parameters.time_max);
   time_out_ = options_.tout.value_or(case_.parameters.time_out);
@@ -147,9 +135,12 @@ void Simulation::load() {
   dt_rule_.dt_min = case_.parameters.dt_min > 0 ? case_.parameters.dt_min
                                                 : case_.parameters.coef_dt_min * constants_.h / pc.cs0;
   grid_ = interaction_grid(case_, constants_);
+}
 
+void Simulation::load_particles() {
   // Each rank reads one slab of rows; the particles then move to the ranks owning their blocks.
   const int algorithm = case_.parameters.step_algorithm;
+  const IoComm io = peers_.io();
   if (options_.restart) {
     Checkpoint c = read_checkpoint(options_.rundir, nullptr, io);
     state_ = std::move(c.state);
@@ -161,8 +152,9 @@ void Simulation::load() {
     verlet_counter_ = c.verlet_counter;
     dt_previous_ = c.dt_previous;
     dt_clamped_ = c.dt_clamped;
-    state_.has_pos_prev = algorithm == 2;
-    state_.has_vel_rho_prev = true;
+    state_.set_has(Field::pos_prev, algorithm == 2);
+    state_.set_has(Field::vel_prev, true);
+    state_.set_has(Field::rho_prev, true);
     if (state_.vel_prev.size() != 3 * state_.owned || state_.rho_prev.size() != state_.owned) {
       state_.vel_prev = state_.vel;
       state_.rho_prev = state_.rho;
@@ -170,26 +162,29 @@ void Simulation::load() {
     if (algorithm == 2 && state_.pos_prev.size() != 3 * state_.owned) state_.pos_prev = state_.pos;
     if (algorithm != 2) state_.pos_prev.clear();
   } else {
-    state_ = state_from_arrays(read_particle_rows(initial_path, even_slab(header_.total(), rank_, ranks_), io));
+    state_ = state_from_arrays(read_particle_rows(initial_path(), even_slab(header_.total(), rank_, ranks_), io));
   }
+}
+
+double Simulation::set_up_mdbc() {
   // mDBC: the normals come with the particles (initial.h5 or the checkpoint).
   mdbc_ = case_.parameters.boundary == 2;
   double normal_max = 0;
   if (mdbc_) {
     int lacking = state_.owned > 0 && state_.normal.size() != 3 * state_.owned ? 1 : 0;
-    MPI_Allreduce(MPI_IN_PLACE, &lacking, 1, MPI_INT, MPI_MAX, comm_);
+    lacking = peers_.max(lacking);
     if (lacking)
-      throw IoError(options_.restart ? options_.rundir + "/checkpoint.h5" : initial_path,
+      throw IoError(options_.restart ? options_.rundir + "/checkpoint.h5" : initial_path(),
                     "the case asks for mDBC (parameter Boundary 2) but the file holds no normal dataset for its "
                     "particles: run gencase again on the case (it writes the normals), and restart only from a "
                     "checkpoint of an mDBC run");
-    state_.has_normal = true;
+    state_.set_has(Field::normal, true);
     state_.normal.resize(3 * state_.owned);
     for (std::size_t r = 0; r < state_.owned; ++r) {
       const float* n = state_.normal.data() + 3 * r;
       normal_max = std::max(normal_max, std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]));
     }
-    MPI_Allreduce(MPI_IN_PLACE, &normal_max, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    normal_max = peers_.max(normal_max);
     mdbc_settings_.dim = constants_.dim;
     mdbc_settings_.cubic = case_.parameters.kernel == 1;
     mdbc_settings_.h = constants_.h;
@@ -200,22 +195,48 @@ void Simulation::load() {
     mdbc_settings_.slip_mode = case_.parameters.slip_mode;
     no_penetration_ = case_.parameters.no_penetration == 1;
   } else {
-    state_.has_normal = false;
+    state_.set_has(Field::normal, false);
     state_.normal.clear();
   }
+  return normal_max;
+}
+
+void Simulation::set_up_trace() {
+  // Diagnostics: the trace field (solver/state/trace_field.hpp) checked wherever it goes.
+  trace_ = trace_field_requested();
+  if (trace_ && !options_.restart) {
+    fill_trace(state_);
+  } else if (trace_) {
+    int lacking = state_.owned > 0 && !state_.has(Field::trace) ? 1 : 0;
+    lacking = peers_.max(lacking);
+    if (lacking)
+      throw IoError(options_.rundir + "/checkpoint.h5",
+                    "BREAKWATER_TRACE_FIELD=1 but the checkpoint holds no trace dataset: it was written by a run "
+                    "without the variable; restart without it, or run from the start");
+    check_trace(state_, "read from the checkpoint");
+  } else {
+    state_.set_has(Field::trace, false);
+    state_.trace.clear();
+  }
+}
+
+void Simulation::set_up_decomposition(double normal_max) {
   // Blocks of whole cells at least 2h wide, so that one block layer is a complete halo; with
   // mDBC wide enough to hold the support of the furthest ghost node too (2h + |normal|).
   const int block_cells = std::max(grid_.span, static_cast<int>(std::ceil((2.0 * constants_.h + normal_max) / grid_.cell_size - 1e-9)));
   decomposition_ = std::make_unique<Decomposition>(comm_, grid_, block_cells);
   halo_ = std::make_unique<Halo>(comm_);
-  halo_->carry_normals(no_penetration_);
+  halo_->carry(Field::normal, no_penetration_);
   std::uint64_t id_end = 0;
   for (std::uint64_t id : state_.id) id_end = std::max(id_end, id + 1);
   for (const ExcludedParticle& e : excluded_) id_end = std::max(id_end, e.id + 1);
-  MPI_Allreduce(&id_end, &id_end_, 1, MPI_UINT64_T, MPI_MAX, comm_);
-  partition();
+  id_end_ = peers_.max(id_end);
+  balancer_.partition(state_, derivatives_.candidates, *decomposition_);
   figures_.migrated_out += migrate(state_, *decomposition_, comm_).sent;
-  if (!options_.restart) allocate_history(state_, algorithm);
+  if (!options_.restart) allocate_history(state_, case_.parameters.step_algorithm);
+}
+
+void Simulation::set_up_pass_state() {
   // Shifting: the sums of each pass (no state between steps, so nothing to checkpoint).
   shifting_ = case_.parameters.shifting != 0;
   derivatives_.with_shift = shifting_;
@@ -228,22 +249,25 @@ void Simulation::load() {
   const bool sps = case_.parameters.visco_treatment == 2;
   derivatives_.with_tau = sps;
   if (sps && !options_.restart) {
-    state_.has_tau = true;
+    state_.set_has(Field::tau, true);
     state_.tau.assign(6 * state_.owned, 0.0f);
-  } else if (sps && (!state_.has_tau || state_.tau.size() != 6 * state_.owned)) {
+  } else if (sps && (!state_.has(Field::tau) || state_.tau.size() != 6 * state_.owned)) {
     throw IoError(options_.rundir + "/checkpoint.h5",
                   "the case uses ViscoTreatment 2 (laminar + SPS) but the checkpoint holds no sps_tau dataset for its "
                   "particles (written by a run with another viscosity?): restart from a checkpoint of this case, or "
                   "run from the start without --restart");
   } else if (!sps) {
-    state_.has_tau = false;
+    state_.set_has(Field::tau, false);
     state_.tau.clear();
   }
 
   // The step's largest phase is the pass (the loop's arrays); the sort and the output take
   // less. Under MPI the halo rows add to it, and the arena grows in the first step.
   scratch_.reserve(HotParticles::scratch_bytes(state_.owned, sps));
+}
 
+void Simulation::set_up_motion_and_gauges() {
+  const std::string case_path = this->case_path();
   // Prescribed motion and wave paddles (pure functions of time: nothing to checkpoint), damping.
   MotionOptions mo;
   mo.dp = constants_.dp;
@@ -267,33 +291,6 @@ void Simulation::load() {
                                                                header_.mass_bound, header_.mass_fluid});
     if (options_.restart) gauges_->resume(options_.rundir, time_ - dt_previous_);
   }
-  last_rebalance_step_ = step_;
-  last_balance_check_ = step_;
-}
-
-double Simulation::particle_load(std::size_t r) const {
-  // The measured cost of the last pass (Derivatives::candidates, at least 1), when asked for and
-  // known for this row; otherwise one per particle.
-  if (!options_.balance_by_cost || derivatives_.candidates.size() != state_.owned) return 1.0;
-  return std::max<double>(1.0, derivatives_.candidates[r]);
-}
-
-std::uint64_t Simulation::partition() {
-  std::unordered_map<std::uint64_t, double> count;
-  for (std::size_t r = 0; r < state_.owned; ++r)
-    count[decomposition_->block_of(state_.pos[3 * r], state_.pos[3 * r + 1], state_.pos[3 * r + 2])] +=
-        particle_load(r);
-  std::vector<std::uint64_t> blocks;
-  blocks.reserve(count.size());
-  for (const auto& kv : count) blocks.push_back(kv.first);
-  std::sort(blocks.begin(), blocks.end());
-  std::vector<double> weights;
-  weights.reserve(blocks.size());
-  for (std::uint64_t b : blocks) weights.push_back(count[b]);
-  decomposition_->partition(blocks, weights);
-  std::uint64_t moved = 0;
-  for (std::uint64_t b : blocks) moved += decomposition_->owner(b) != rank_;
-  return moved;
 }
 
 CellGrid Simulation::local_grid(std::span<const double> pos) const {
@@ -465,13 +462,14 @@ double Simulation::step() {
   halo_sent_sum_ += halo_->sent_rows();
   pass(true);
   keep_sps_stress();
+  if (trace_) check_trace(state_, "after the first pass's halo exchange");
   // Gauges see the particles at the start of the step, halo included.
-  if (gauges_ && gauges_->due(time_)) gauges_->compute(time_, state_, *decomposition_, comm_);
+  if (gauges_ && gauges_->due(time_)) gauges_->compute(time_, state_, *decomposition_, peers_);
   if (ranks_ > 1) {
     // The only global reduction of the step: maxima, so the order does not matter.
     t.restart();
     float maxima[2] = {derivatives_.max_ace, derivatives_.max_visc};
-    MPI_Allreduce(MPI_IN_PLACE, maxima, 2, MPI_FLOAT, MPI_MAX, comm_);
+    peers_.max(std::span<float>(maxima));
     derivatives_.max_ace = maxima[0];
     derivatives_.max_visc = maxima[1];
     figures_.communication_seconds += t.seconds();
@@ -487,6 +485,7 @@ double Simulation::step() {
     figures_.compute_seconds += t.seconds();
     pass(false);
     keep_sps_stress();
+    if (trace_) check_trace(state_, "after the halo refresh");
     t.restart();
     if (shifting_) count_shift(shifting_displacement(state_, derivatives_, dt, shift_settings_));
     symplectic_corrector(state_, derivatives_, dt, rho0);
@@ -512,7 +511,7 @@ double Simulation::step() {
 
 void Simulation::keep_sps_stress() {
   // The pass has read every particle's tau (owned and halo): the owned rows take the new one.
-  if (!state_.has_tau) return;
+  if (!state_.has(Field::tau)) return;
   std::copy_n(derivatives_.tau.begin(), 6 * state_.owned, state_.tau.begin());
 }
 
@@ -526,124 +525,19 @@ void Simulation::move_boundaries(double t0, double t1) {
                t0, t1, mdbc_ && mdbc_settings_.slip_mode != 1);
 }
 
-void Simulation::exclude(double time, std::int64_t step) {
-  const std::uint64_t n = state_.owned;
-  std::vector<std::uint8_t> keep(state_.size(), 1);
-  const double rmin = case_.parameters.rhop_out_min, rmax = case_.parameters.rhop_out_max;
-  std::uint64_t dropped = 0;
-  for (std::uint64_t r = 0; r < n; ++r) {
-    if (state_.type[r] != kFluid) continue;
-    const double* p = &state_.pos[3 * r];
-    const float* v = &state_.vel[3 * r];
-    const float rho = state_.rho[r];
-    ExclusionReason why{};
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) || !std::isfinite(v[0]) ||
-        !std::isfinite(v[1]) || !std::isfinite(v[2]) || !std::isfinite(rho)) {
-      why = ExclusionReason::kNotFinite;
-    } else if (p[0] < domain_[0].x || p[0] > domain_[1].x || p[1] < domain_[0].y || p[1] > domain_[1].y ||
-               p[2] < domain_[0].z || p[2] > domain_[1].z) {
-      why = ExclusionReason::kOutOfDomain;
-    } else if (rho < rmin) {
-      why = ExclusionReason::kDensityLow;
-    } else if (rho > rmax) {
-      why = ExclusionReason::kDensityHigh;
-    } else {
-      continue;
-    }
-    keep[r] = 0;
-    ++dropped;
-    ExcludedParticle e;
-    e.id = state_.id[r];
-    e.type = state_.type[r];
-    e.mk = state_.mk[r];
-    for (int c = 0; c < 3; ++c) {
-      e.pos[c] = p[c];
-      e.vel[c] = v[c];
-    }
-    e.rho = rho;
-    e.time = time;
-    e.step = step;
-    e.reason = why;
-    excluded_.push_back(e);
-  }
-  if (dropped > 0) {
-    state_.compact(keep);
-    if (derivatives_.candidates.size() == n) {  // the measured costs stay with their rows
-      std::size_t w = 0;
-      for (std::size_t r = 0; r < n; ++r)
-        if (keep[r]) derivatives_.candidates[w++] = derivatives_.candidates[r];
-      derivatives_.candidates.resize(w);
-    }
-  }
-}
-
-void Simulation::share_exclusions(std::size_t first_new) {
-  // Every rank keeps the whole list; a step's exclusions are ordered by id, so the list is the
-  // same for any number of ranks.
-  if (ranks_ > 1) {
-    static_assert(std::is_trivially_copyable_v<ExcludedParticle>);
-    const int mine = static_cast<int>((excluded_.size() - first_new) * sizeof(ExcludedParticle));
-    // Most steps exclude nothing: a sum (log P) first, the gathers (P) only when needed.
-    int any = mine;
-    MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_SUM, comm_);
-    if (any == 0) return;
-    std::vector<int> bytes(ranks_), at(ranks_, 0);
-    MPI_Allgather(&mine, 1, MPI_INT, bytes.data(), 1, MPI_INT, comm_);
-    int total = 0;
-    for (int q = 0; q < ranks_; ++q) {
-      at[q] = total;
-      total += bytes[q];
-    }
-    if (total > 0) {
-      std::vector<ExcludedParticle> all(static_cast<std::size_t>(total) / sizeof(ExcludedParticle));
-      MPI_Allgatherv(excluded_.data() + first_new, mine, MPI_BYTE, all.data(), bytes.data(), at.data(), MPI_BYTE,
-                     comm_);
-      excluded_.resize(first_new);
-      excluded_.insert(excluded_.end(), all.begin(), all.end());
-    }
-  }
-  std::sort(excluded_.begin() + static_cast<long>(first_new), excluded_.end(),
-            [](const ExcludedParticle& a, const ExcludedParticle& b) { return a.id < b.id; });
-}
-
-std::array<double, 2> Simulation::load_balance() {
-  double load = 0;
-  for (std::size_t r = 0; r < state_.owned; ++r) load += particle_load(r);
-  return max_and_sum(load, comm_);
-}
-
 void Simulation::maybe_rebalance(RunLog* log) {
-  // The load is looked at every balance_interval steps (two reductions), not every step.
-  if (ranks_ == 1 || step_ - last_rebalance_step_ < options_.balance_interval) return;
-  if (step_ - last_balance_check_ < options_.balance_interval) return;
-  last_balance_check_ = step_;
-  const auto [max_before, sum] = load_balance();
-  const double mean = sum / ranks_;
-  const double before = mean > 0 ? max_before / mean : 1.0;
-  if (!(before > options_.balance_tolerance)) return;
-  Timer t;
-  std::uint64_t counts[2] = {partition(), 0};
-  counts[1] = migrate(state_, *decomposition_, comm_).sent;
-  figures_.migrated_out += counts[1];
-  MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_UINT64_T, MPI_SUM, comm_);
-  // The cost of a row that migrated is not known here: its new rank counts it as 1 until the
-  // next pass, so the figure after uses particle counts when balancing by cost.
-  const auto [max_after, sum_after] = load_balance();
-  Rebalance r;
-  r.step = step_;
-  r.imbalance_before = before;
-  r.imbalance_after = sum_after > 0 ? max_after / (sum_after / ranks_) : 1.0;
-  r.blocks_moved = counts[0];
-  r.particles_moved = counts[1];
-  r.seconds = t.seconds();
-  rebalances_.push_back(r);
-  last_rebalance_step_ = step_;
-  figures_.communication_seconds += r.seconds;
+  std::uint64_t migrated = 0;
+  const std::optional<Rebalance> r =
+      balancer_.maybe_rebalance(step_, state_, derivatives_.candidates, *decomposition_, &migrated);
+  if (!r) return;
+  figures_.migrated_out += migrated;
+  figures_.communication_seconds += r->seconds;
+  rebalances_.push_back(*r);
   if (log)
     log->line(format("Rebalance at step %lld: max/mean %s %.3f -> %.3f, %llu blocks and %llu particles moved, %.3g s",
-                     static_cast<long long>(r.step), options_.balance_by_cost ? "cost" : "particles",
-                     r.imbalance_before, r.imbalance_after, static_cast<unsigned long long>(r.blocks_moved),
-                     static_cast<unsigned long long>(r.particles_moved), r.seconds));
+                     static_cast<long long>(r->step), options_.balance_by_cost ? "cost" : "particles",
+                     r->imbalance_before, r->imbalance_after, static_cast<unsigned long long>(r->blocks_moved),
+                     static_cast<unsigned long long>(r->particles_moved), r->seconds));
 }
 
 void Simulation::write_part(PartWriter& parts) {
@@ -653,11 +547,12 @@ void Simulation::write_part(PartWriter& parts) {
     // the order it finds): no copy of the particles at output.
     state_.put_in_id_order(id_end_, scratch_);
     const LentArrays lent(state_);
-    parts.write_rows(next_part_, time_, step_, lent.rows(), 0);
+    parts.write_rows(next_part_, time_, step_, lent.rows(), 0, part_columns(state_));
   } else {
     std::uint64_t offset = 0;
-    ParticleState slab = redistribute_by_id(state_, id_end_, comm_, &offset, false);
-    parts.write_rows(next_part_, time_, step_, take_arrays(std::move(slab)), offset);
+    ParticleState slab = redistribute_by_id(state_, id_end_, comm_, &offset, kPart);
+    const std::vector<ExtraColumn> extra = part_columns(slab);  // the arrays take_arrays leaves
+    parts.write_rows(next_part_, time_, step_, take_arrays(std::move(slab)), offset, extra);
   }
   ++next_part_;
 }
@@ -690,16 +585,10 @@ void Simulation::write_checkpoint_now() {
   write_checkpoint(options_.rundir, header_, c, offset, IoComm::over(comm_));
 }
 
-RunResult Simulation::run() {
-  Timer wall;
-  std::optional<RunLog> log;
-  if (rank_ == 0) log.emplace(options_.rundir, options_.restart, options_.quiet);
+void Simulation::announce(RunLog* log, std::uint64_t particles_at_start, int threads) {
   const auto say = [&](const std::string& text) {
     if (log) log->line(text);
   };
-  PartWriter parts(options_.rundir, header_, IoComm::over(comm_));
-  const int threads = omp_get_max_threads();
-  const std::uint64_t particles_at_start = max_and_sum(state_.owned, comm_)[1];
   say(format("Breakwater solver: %s, %dD, %llu particles (%llu fluid), %d rank%s x %d threads", options_.rundir.c_str(),
              constants_.dim, static_cast<unsigned long long>(particles_at_start),
              static_cast<unsigned long long>(initial_fluid_), ranks_, ranks_ == 1 ? "" : "s", threads));
@@ -716,7 +605,7 @@ RunResult Simulation::run() {
   say(format("h %.6g, cs0 %.6g, dt_min %.3g, TimeMax %g, TimeOut %g", constants_.h, dt_rule_.cs0, dt_rule_.dt_min,
              time_max_, time_out_));
   if (ranks_ > 1) {
-    const auto [max_owned, sum] = max_and_sum(state_.owned, comm_);
+    const auto [max_owned, sum] = max_and_sum(state_.owned, peers_);
     say(format("Decomposition: Zoltan HSFC over blocks of %d^%d cells (%.4g m); max/mean particles per rank %.3f",
                decomposition_->block_edge_cells(), constants_.dim, grid_.cell_size * decomposition_->block_edge_cells(),
                static_cast<double>(max_owned) * ranks_ / std::max<double>(1, static_cast<double>(sum))));
@@ -728,6 +617,103 @@ RunResult Simulation::run() {
   for (const std::string& line : motion_.describe()) say("Motion: " + line);
   for (const std::string& line : motion_.warnings()) say("Warning: " + line);
   for (const std::string& line : damping_.describe()) say("Damping: " + line);
+}
+
+std::uint64_t Simulation::exclude_step(RunLog* log, PartWriter& parts) {
+  const auto say = [&](const std::string& text) {
+    if (log) log->line(text);
+  };
+  const std::size_t excluded_before = excluded_.size();
+  exclude_particles(state_, derivatives_.candidates, exclusion_rule_, time_, step_, excluded_);
+  share_exclusions(peers_, excluded_, excluded_before);
+  if (excluded_.size() != excluded_before) {
+    for (std::size_t k = excluded_before; k < excluded_.size() && k < excluded_before + 5; ++k) {
+      const ExcludedParticle& e = excluded_[k];
+      say(format("Excluded particle %llu at (%.4g, %.4g, %.4g), t %.6g: %s", static_cast<unsigned long long>(e.id),
+                 e.pos[0], e.pos[1], e.pos[2], e.time, exclusion_reason_name(e.reason)));
+    }
+    if (excluded_.size() - excluded_before > 5) {
+      say(format("... and %zu more at this step", excluded_.size() - excluded_before - 5));
+    }
+    parts.write_excluded(excluded_);
+  }
+  return excluded_.size() - excluded_before;
+}
+
+void Simulation::report(RunLog* log, const RunTotals& totals) {
+  const auto say = [&](const std::string& text) {
+    if (log) log->line(text);
+  };
+  const std::int64_t steps = totals.steps;
+  const double seconds = totals.seconds;
+  // Per-rank figures to rank 0.
+  figures_.particles = state_.owned;
+  figures_.halo_particles = steps > 0 ? static_cast<double>(halo_rows_sum_) / static_cast<double>(steps) : 0;
+  figures_.halo_sent = steps > 0 ? static_cast<double>(halo_sent_sum_) / static_cast<double>(steps) : 0;
+  figures_.neighbour_ranks = halo_->neighbour_ranks();
+  const std::vector<RankFigures> all = peers_.gather_to_root(std::span<const RankFigures>(&figures_, 1));
+  std::uint64_t hidden[2] = {passes_hidden_, passes_};
+  const std::uint64_t pairs = peers_.sum(count_.pairs);
+  peers_.sum(std::span<std::uint64_t>(hidden));
+  const std::uint64_t peak = peers_.sum(peak_rss_bytes());
+  const std::uint64_t no_pen = peers_.sum(no_penetration_changed_);
+  std::uint64_t shift[2] = {shift_count_.moved, shift_count_.capped};
+  peers_.sum(std::span<std::uint64_t>(shift));
+  if (rank_ == 0) {
+    RunSummary summary;
+    summary.particles = totals.particles_at_start;
+    summary.fluid_particles = initial_fluid_;
+    summary.steps = steps;
+    summary.sim_time = time_;
+    summary.wall_seconds = seconds;
+    summary.ns_per_particle_step = totals.particle_steps > 0 ? seconds * 1e9 / static_cast<double>(totals.particle_steps) : 0;
+    summary.interactions_per_second = seconds > 0 ? static_cast<double>(pairs) / seconds : 0;
+    summary.ranks = ranks_;
+    summary.threads = totals.threads;
+    summary.peak_memory_bytes = peak;  // all ranks together
+    for (const ExcludedParticle& e : excluded_) ++summary.excluded[exclusion_reason_name(e.reason)];
+    summary.dt_clamped = dt_clamped_;
+    summary.no_penetration = no_pen;
+    summary.shifting = case_.parameters.shifting;
+    summary.shift_moved = shift[0];
+    summary.shift_capped = shift[1];
+    summary.exit_reason = totals.reason;
+    summary.kernel = interactor_->kernel_name;
+    summary.viscosity = interactor_->viscosity_name;
+    summary.density_diffusion = interactor_->diffusion_name;
+    summary.integrator = case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet";
+    summary.rebalances = static_cast<int>(rebalances_.size());
+    summary.halo_passes_hidden = hidden[1] > 0 ? static_cast<double>(hidden[0]) / static_cast<double>(hidden[1]) : 0;
+    if (ranks_ > 1) summary.per_rank = all;
+    write_run_json(options_.rundir, summary);
+    say(format("%s: t %.6g s, %lld steps, %.1f s wall, %.1f ns per particle-step, %zu excluded, dt raised to DtMin %llu times",
+               totals.reason.c_str(), time_, static_cast<long long>(summary.steps), seconds, summary.ns_per_particle_step,
+               excluded_.size(), static_cast<unsigned long long>(dt_clamped_)));
+    if (ranks_ > 1) {
+      double wait = 0, comm = 0, compute = 0;
+      for (const RankFigures& f : all) {
+        wait = std::max(wait, f.wait_seconds);
+        comm = std::max(comm, f.communication_seconds);
+        compute = std::max(compute, f.compute_seconds);
+      }
+      say(format("Ranks: compute up to %.3g s, communication up to %.3g s, halo wait up to %.3g s; halo already "
+                 "there after interior work in %.0f%% of passes; %zu rebalances",
+                 compute, comm, wait, 100 * summary.halo_passes_hidden, rebalances_.size()));
+    }
+  }
+}
+
+RunResult Simulation::run() {
+  Timer wall;
+  std::optional<RunLog> log;
+  if (rank_ == 0) log.emplace(options_.rundir, options_.restart, options_.quiet);
+  const auto say = [&](const std::string& text) {
+    if (log) log->line(text);
+  };
+  PartWriter parts(options_.rundir, header_, IoComm::over(comm_));
+  const int threads = omp_get_max_threads();
+  const std::uint64_t particles_at_start = max_and_sum(state_.owned, peers_)[1];
+  announce(log ? &*log : nullptr, particles_at_start, threads);
   if (options_.restart) {
     say(format("Restart from checkpoint at t %.6g (step %lld)", time_, static_cast<long long>(step_)));
     parts.forget_from(next_part_);
@@ -756,21 +742,7 @@ RunResult Simulation::run() {
     time_ += dt;
     ++step_;
     particle_steps += particles_now;
-    const std::size_t excluded_before = excluded_.size();
-    exclude(time_, step_);
-    share_exclusions(excluded_before);
-    if (excluded_.size() != excluded_before) {
-      particles_now -= excluded_.size() - excluded_before;
-      for (std::size_t k = excluded_before; k < excluded_.size() && k < excluded_before + 5; ++k) {
-        const ExcludedParticle& e = excluded_[k];
-        say(format("Excluded particle %llu at (%.4g, %.4g, %.4g), t %.6g: %s", static_cast<unsigned long long>(e.id),
-                   e.pos[0], e.pos[1], e.pos[2], e.time, exclusion_reason_name(e.reason)));
-      }
-      if (excluded_.size() - excluded_before > 5) {
-        say(format("... and %zu more at this step", excluded_.size() - excluded_before - 5));
-      }
-      parts.write_excluded(excluded_);
-    }
+    particles_now -= exclude_step(log ? &*log : nullptr, parts);
     const bool output_due = time_ >= next_output_time_ * (1 - 1e-12) || time_ >= time_max_;
     if (output_due) {
       write_part(parts);
@@ -801,65 +773,8 @@ RunResult Simulation::run() {
   progress.finish();
   const double seconds = wall.seconds();
 
-  // Per-rank figures to rank 0.
   const std::int64_t steps = step_ - first_step;
-  figures_.particles = state_.owned;
-  figures_.halo_particles = steps > 0 ? static_cast<double>(halo_rows_sum_) / static_cast<double>(steps) : 0;
-  figures_.halo_sent = steps > 0 ? static_cast<double>(halo_sent_sum_) / static_cast<double>(steps) : 0;
-  figures_.neighbour_ranks = halo_->neighbour_ranks();
-  std::vector<RankFigures> all(ranks_);
-  static_assert(std::is_trivially_copyable_v<RankFigures>);
-  MPI_Gather(&figures_, sizeof(RankFigures), MPI_BYTE, all.data(), sizeof(RankFigures), MPI_BYTE, 0, comm_);
-  std::uint64_t pairs = count_.pairs, hidden[2] = {passes_hidden_, passes_};
-  std::uint64_t peak = peak_rss_bytes();
-  MPI_Allreduce(MPI_IN_PLACE, &pairs, 1, MPI_UINT64_T, MPI_SUM, comm_);
-  MPI_Allreduce(MPI_IN_PLACE, hidden, 2, MPI_UINT64_T, MPI_SUM, comm_);
-  MPI_Allreduce(MPI_IN_PLACE, &peak, 1, MPI_UINT64_T, MPI_SUM, comm_);
-  std::uint64_t no_pen = no_penetration_changed_, shift[2] = {shift_count_.moved, shift_count_.capped};
-  MPI_Allreduce(MPI_IN_PLACE, &no_pen, 1, MPI_UINT64_T, MPI_SUM, comm_);
-  MPI_Allreduce(MPI_IN_PLACE, shift, 2, MPI_UINT64_T, MPI_SUM, comm_);
-  if (rank_ == 0) {
-    RunSummary summary;
-    summary.particles = particles_at_start;
-    summary.fluid_particles = initial_fluid_;
-    summary.steps = steps;
-    summary.sim_time = time_;
-    summary.wall_seconds = seconds;
-    summary.ns_per_particle_step = particle_steps > 0 ? seconds * 1e9 / static_cast<double>(particle_steps) : 0;
-    summary.interactions_per_second = seconds > 0 ? static_cast<double>(pairs) / seconds : 0;
-    summary.ranks = ranks_;
-    summary.threads = threads;
-    summary.peak_memory_bytes = peak;  // all ranks together
-    for (const ExcludedParticle& e : excluded_) ++summary.excluded[exclusion_reason_name(e.reason)];
-    summary.dt_clamped = dt_clamped_;
-    summary.no_penetration = no_pen;
-    summary.shifting = case_.parameters.shifting;
-    summary.shift_moved = shift[0];
-    summary.shift_capped = shift[1];
-    summary.exit_reason = reason;
-    summary.kernel = interactor_->kernel_name;
-    summary.viscosity = interactor_->viscosity_name;
-    summary.density_diffusion = interactor_->diffusion_name;
-    summary.integrator = case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet";
-    summary.rebalances = static_cast<int>(rebalances_.size());
-    summary.halo_passes_hidden = hidden[1] > 0 ? static_cast<double>(hidden[0]) / static_cast<double>(hidden[1]) : 0;
-    if (ranks_ > 1) summary.per_rank = all;
-    write_run_json(options_.rundir, summary);
-    say(format("%s: t %.6g s, %lld steps, %.1f s wall, %.1f ns per particle-step, %zu excluded, dt raised to DtMin %llu times",
-               reason.c_str(), time_, static_cast<long long>(summary.steps), seconds, summary.ns_per_particle_step,
-               excluded_.size(), static_cast<unsigned long long>(dt_clamped_)));
-    if (ranks_ > 1) {
-      double wait = 0, comm = 0, compute = 0;
-      for (const RankFigures& f : all) {
-        wait = std::max(wait, f.wait_seconds);
-        comm = std::max(comm, f.communication_seconds);
-        compute = std::max(compute, f.compute_seconds);
-      }
-      say(format("Ranks: compute up to %.3g s, communication up to %.3g s, halo wait up to %.3g s; halo already "
-                 "there after interior work in %.0f%% of passes; %zu rebalances",
-                 compute, comm, wait, 100 * summary.halo_passes_hidden, rebalances_.size()));
-    }
-  }
+  report(log ? &*log : nullptr, {reason, steps, seconds, particle_steps, particles_at_start, threads});
   return {reason, steps, time_, next_part_};
 }
 

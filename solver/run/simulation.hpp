@@ -22,6 +22,9 @@
 #include "solver/output/run_report.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/exchange.hpp"
+#include "solver/parallel/load_balancer.hpp"
+#include "solver/run/exclusion.hpp"
+#include "solver/parallel/ranks.hpp"
 #include "solver/physics/interactor.hpp"
 #include "solver/physics/mdbc.hpp"
 #include "solver/physics/shifting.hpp"
@@ -60,14 +63,6 @@ struct DtRule {
   double compute(const Derivatives& d, bool* clamped) const;
 };
 
-/// One repartition (run.log and run.json).
-struct Rebalance {
-  std::int64_t step = 0;
-  double imbalance_before = 0, imbalance_after = 0;
-  std::uint64_t particles_moved = 0, blocks_moved = 0;
-  double seconds = 0;
-};
-
 class Simulation {
  public:
   explicit Simulation(const RunOptions& options);
@@ -76,30 +71,47 @@ class Simulation {
 
  private:
   void load();
-  /// HSFC over the blocks of the owned particles; returns how many of this rank's blocks
-  /// changed owner.
-  std::uint64_t partition();
-  double particle_load(std::size_t r) const;  ///< a row's weight: 1, or its measured cost
+  // The parts of load(), in order:
+  void load_case();        ///< case.xml, the particle header, constants, dt rule, interactor, grid
+  void load_particles();   ///< this rank's slab of initial.h5, or of the checkpoint with the run's state
+  double set_up_mdbc();    ///< the normals and mDBC's settings; returns the longest normal
+  void set_up_trace();     ///< the trace field (BREAKWATER_TRACE_FIELD=1)
+  void set_up_decomposition(double normal_max);  ///< blocks, halo, partition, migration, history
+  void set_up_pass_state();                      ///< shifting's settings, SPS's stress, the arena
+  void set_up_motion_and_gauges();               ///< motions, wave paddles, damping, gauges
+  std::string case_path() const;
+  std::string initial_path() const;
   void sort_particles();
   void pass(bool first);          ///< one interaction pass with the halo
   void build_merged();            ///< the list of border, near-border and halo rows
   void correct_boundaries();      ///< mDBC: boundary densities from their ghost nodes
   double step();                  ///< one time step; returns dt
-  void exclude(double time, std::int64_t step);
-  void share_exclusions(std::size_t first_new);
   void write_part(class PartWriter& parts);
+  /// run()'s parts: the set-up lines of run.log; one step's exclusions (gathered, logged,
+  /// written to excluded.h5; returns how many); the closing figures (run.json, run.log).
+  struct RunTotals {
+    std::string reason;
+    std::int64_t steps = 0;
+    double seconds = 0;
+    std::uint64_t particle_steps = 0, particles_at_start = 0;
+    int threads = 1;
+  };
+  void announce(class RunLog* log, std::uint64_t particles_at_start, int threads);
+  std::uint64_t exclude_step(class RunLog* log, class PartWriter& parts);
+  void report(class RunLog* log, const RunTotals& totals);
   void write_checkpoint_now();
-  std::array<double, 2> load_balance();          ///< max and sum of the balanced load over ranks
   void maybe_rebalance(class RunLog* log);
   CellGrid local_grid(std::span<const double> pos) const;  ///< sub-grid around these positions
 
   RunOptions options_;
   MPI_Comm comm_ = MPI_COMM_WORLD;
+  Ranks peers_;  ///< the ranks of comm_: every reduction and gather of the run goes through it
+  LoadBalancer balancer_;
   int rank_ = 0, ranks_ = 1;
   CaseDef case_;
   ResolvedConstants constants_;
   ParticleFileHeader header_;
-  std::array<Vec3, 2> domain_{};
+  ExclusionRule exclusion_rule_;  ///< the domain and the density bounds
   /// Scratch the phases of a step share (the sort's keys, the permutation's buffer, the loop's
   /// arrays): held from one step to the next, so steps allocate nothing. Before interactor_,
   /// which takes from it, so that it outlives it.
@@ -116,6 +128,7 @@ class Simulation {
   void keep_sps_stress();
   void move_boundaries(double t0, double t1);
   bool mdbc_ = false;             ///< Boundary 2
+  bool trace_ = false;            ///< BREAKWATER_TRACE_FIELD=1: the trace field is carried and checked
   MdbcSettings mdbc_settings_;
   /// SlipMode 2 and 3 with moving boundaries: each owned row's wall velocity at the step's
   /// start (zero for fixed rows), refilled before each correction; empty otherwise.
@@ -150,8 +163,6 @@ class Simulation {
   double time_max_ = 0, time_out_ = 0;
   // parallel figures
   std::vector<Rebalance> rebalances_;
-  std::int64_t last_rebalance_step_ = 0;
-  std::int64_t last_balance_check_ = 0;
   RankFigures figures_;
   std::uint64_t halo_rows_sum_ = 0, halo_sent_sum_ = 0, passes_ = 0, passes_hidden_ = 0;
   // Fault injection for the failure tests: BREAKWATER_FAULT=RANK:STEP makes that rank throw

@@ -44,17 +44,9 @@ void compact_array(std::vector<T>& v, std::span<const std::uint8_t> keep) {
 }  // namespace
 
 void ParticleState::permute(std::span<const std::uint32_t> order, ScratchArena& scratch) {
-  permute_array<double, 3>(pos, order, scratch);
-  permute_array<float, 3>(vel, order, scratch);
-  permute_array<float, 1>(rho, order, scratch);
-  permute_array<std::uint8_t, 1>(type, order, scratch);
-  permute_array<std::uint64_t, 1>(id, order, scratch);
-  permute_array<std::uint16_t, 1>(mk, order, scratch);
-  permute_array<double, 3>(pos_prev, order, scratch);
-  permute_array<float, 3>(vel_prev, order, scratch);
-  permute_array<float, 1>(rho_prev, order, scratch);
-  permute_array<float, 6>(tau, order, scratch);
-  permute_array<float, 3>(normal, order, scratch);
+  for_each_field(*this, [&](auto def, auto& v) {
+    permute_array<typename decltype(def)::type, def.width>(v, order, scratch);
+  });
 }
 
 void ParticleState::permute(std::span<const std::uint32_t> order) {
@@ -63,19 +55,11 @@ void ParticleState::permute(std::span<const std::uint32_t> order) {
 }
 
 void ParticleState::compact(std::span<const std::uint8_t> keep) {
-  const std::uint64_t kept_owned =
-      static_cast<std::uint64_t>(std::count(keep.begin(), keep.begin() + static_cast<long>(owned), 1));
-  compact_array<double, 3>(pos, keep);
-  compact_array<float, 3>(vel, keep);
-  compact_array<float, 1>(rho, keep);
-  compact_array<std::uint8_t, 1>(type, keep);
-  compact_array<std::uint64_t, 1>(id, keep);
-  compact_array<std::uint16_t, 1>(mk, keep);
-  compact_array<double, 3>(pos_prev, keep);
-  compact_array<float, 3>(vel_prev, keep);
-  compact_array<float, 1>(rho_prev, keep);
-  compact_array<float, 6>(tau, keep);
-  compact_array<float, 3>(normal, keep);
+  const std::uint64_t kept_owned = static_cast<std::uint64_t>(
+      std::count(keep.begin(), keep.begin() + static_cast<long>(owned), 1));
+  for_each_field(*this, [&](auto def, auto& v) {
+    compact_array<typename decltype(def)::type, def.width>(v, keep);
+  });
   owned = kept_owned;
 }
 
@@ -112,21 +96,18 @@ void ParticleState::put_in_id_order(std::uint64_t id_end) {
 }
 
 void ParticleState::drop_halo() {
-  pos.resize(3 * owned);
-  vel.resize(3 * owned);
-  rho.resize(owned);
-  type.resize(owned);
-  id.resize(owned);
-  mk.resize(owned);
-  if (has_tau) tau.resize(6 * owned);
-  if (has_normal) normal.resize(3 * owned);
+  // Only arrays with halo rows are longer than the owned rows; the others are left alone.
+  for_each_field(*this, [&](auto def, auto& v) {
+    if (v.size() > def.width * owned) v.resize(def.width * owned);
+  });
 }
 
 std::uint64_t ParticleState::bytes() const {
-  return pos.capacity() * 8 + vel.capacity() * 4 + rho.capacity() * 4 + type.capacity() +
-         id.capacity() * 8 + mk.capacity() * 2 + pos_prev.capacity() * 8 +
-         vel_prev.capacity() * 4 + rho_prev.capacity() * 4 + tau.capacity() * 4 +
-         normal.capacity() * 4;
+  std::uint64_t sum = 0;
+  for_each_field(*this, [&](auto def, const auto& v) {
+    sum += v.capacity() * sizeof(typename decltype(def)::type);
+  });
+  return sum;
 }
 
 ParticleState state_from_arrays(ParticleArrays&& a) {
@@ -139,7 +120,7 @@ ParticleState state_from_arrays(ParticleArrays&& a) {
   s.id = std::move(a.id);
   s.mk = std::move(a.mk);
   s.normal = std::move(a.normal);
-  s.has_normal = !s.normal.empty();
+  s.set_has(Field::normal, !s.normal.empty());
   return s;
 }
 
@@ -151,7 +132,7 @@ ParticleArrays take_arrays(ParticleState&& s) {
   a.type = std::move(s.type);
   a.id = std::move(s.id);
   a.mk = std::move(s.mk);
-  if (s.has_normal) a.normal = std::move(s.normal);
+  if (s.has(Field::normal)) a.normal = std::move(s.normal);
   return a;
 }
 

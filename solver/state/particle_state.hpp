@@ -10,38 +10,29 @@
 
 #include "core/scratch_arena.hpp"
 #include "io/particle_arrays.hpp"
+#include "solver/state/particle_fields.hpp"
 
 namespace sph::solver {
 
 struct ParticleState {
   std::uint64_t owned = 0;  ///< rows owned by this rank; the rest are halo
 
-  std::vector<double> pos;  ///< x y z per particle
-  std::vector<float> vel;   ///< 3 per particle
-  std::vector<float> rho;
-  std::vector<std::uint8_t> type;  ///< ParticleType codes
-  std::vector<std::uint64_t> id;
-  std::vector<std::uint16_t> mk;
+  // One array per field of SPH_PARTICLE_FIELDS (solver/state/particle_fields.hpp): pos (x y z
+  // per particle), vel (3), rho, type (ParticleType codes), id, mk; the integrator history
+  // pos_prev, vel_prev, rho_prev (allocated by the integrator that needs it); tau (laminar +
+  // SPS: tau / rho of the last pass, read by the next; the halo carries it); normal (mDBC: the
+  // vector from each owned particle to its ghost node; migration carries it, the halo only
+  // when Halo::carry asks); trace (diagnostics).
+#define SPH_FIELD_MEMBER(member, T, width, name, roles) std::vector<T> member;
+  SPH_PARTICLE_FIELDS(SPH_FIELD_MEMBER)
+#undef SPH_FIELD_MEMBER
 
-  // Integrator history (allocated only by the integrator that needs it):
-  std::vector<double> pos_prev;  ///< Symplectic: positions at the start of the step
-  std::vector<float> vel_prev;   ///< Symplectic: start of step; Verlet: previous step
-  std::vector<float> rho_prev;
-  /// Which history arrays are live (they may be empty on a rank that holds no particle).
-  bool has_pos_prev = false;
-  bool has_vel_rho_prev = false;
-
-  /// Laminar + SPS viscosity only: the sub-particle stress over density of each particle,
-  /// tau / rho = 2 nu_t S - (2/3) k I (xx xy xz yy yz zz, zero for boundary particles), from the
-  /// velocity gradient of the last interaction pass, used by the next one. The halo carries it.
-  std::vector<float> tau;
-  bool has_tau = false;
-
-  /// mDBC only: the vector from each owned particle to its ghost node (ParticleArrays::normal;
-  /// zero for fluid and for boundaries corrected by no ghost). Owned rows only: the halo does
-  /// not carry it (a rank corrects its own boundary particles); migration does.
-  std::vector<float> normal;
-  bool has_normal = false;
+  /// Whether field `f` is held (its array live; it may be empty on a rank with no particle).
+  /// The particle files' columns always are. The set is the same on every rank of a run.
+  bool has(Field f) const {
+    return (field_roles(f) & kFileColumn) != 0 || live_[static_cast<int>(f)];
+  }
+  void set_has(Field f, bool on) { live_[static_cast<int>(f)] = on; }
 
   std::uint64_t size() const { return id.size(); }
   /// Removes the halo rows (rows >= owned) of the fields a halo carries.
@@ -62,6 +53,9 @@ struct ParticleState {
   void put_in_id_order(std::uint64_t id_end);
   /// Bytes held by the arrays (capacity).
   std::uint64_t bytes() const;
+
+ private:
+  std::array<bool, kFieldCount> live_{};
 };
 
 /// The particles of a run-directory file as a state (owned = all).

@@ -46,6 +46,12 @@ mpi_ranks_test(mpi_solver_ranks_shift dambreak2d_shift_mpi_Def.xml ranks_shift "
 mpi_ranks_test(mpi_solver_ranks_shift_nobound dambreak2d_shift_nobound_mpi_Def.xml ranks_shift_nobound "3" 1.01 5)
 set_tests_properties(mpi_solver_ranks_shift mpi_solver_ranks_shift_nobound PROPERTIES ENVIRONMENT "EXPECT_POSITIVE=shift_moved")
 mpi_restart_test(mpi_solver_restart_sps_2_to_3 dambreak2d_sps_mpi_Def.xml restart_sps 2 3 0.1)
+# A field declared in one line of the schema (the trace field) through sort, migration, halo,
+# refresh, restart at another rank count and the parts; mDBC's normals travel in the halo too.
+add_test(NAME mpi_solver_trace_field
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_trace_field.sh ${mpi_tools}
+                 ${mpi_case_dir}/dambreak2d_nopen_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/trace_field 0.06)
+set(mpi_solver_tests ${mpi_solver_tests} mpi_solver_trace_field)
 add_test(NAME mpi_solver_rank_failure
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_rank_failure.sh ${mpi_tools}
                  ${mpi_case_dir}/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/failure)

@@ -32,7 +32,8 @@ CellGrid test_grid() {
 /// The lattice particles with id % size == rank, with recognisable fields and history.
 ParticleState dealt_lattice() {
   ParticleState s;
-  s.has_pos_prev = s.has_vel_rho_prev = true;
+  for (Field f : {Field::pos_prev, Field::vel_prev}) s.set_has(f, true);
+  s.set_has(Field::rho_prev, true);
   for (int k = 0; k < kSide * kSide * kSide; ++k) {
     if (k % g_size != g_rank) continue;
     const double p[3] = {(k % kSide + 0.5) * kH, (k / kSide % kSide + 0.5) * kH, (k / (kSide * kSide) + 0.5) * kH};

@@ -64,8 +64,8 @@ Derivatives run(ParticleState& s, const PhysicsConstants& c) {
   hot.fill(s, s.size(), {}, grid.origin, TestEos{c.b, c.rho0}, scratch);
   Derivatives d;
   if constexpr (Visc::kSps) {
-    if (!s.has_tau) {
-      s.has_tau = true;
+    if (!s.has(Field::tau)) {
+      s.set_has(Field::tau, true);
       s.tau.assign(6 * s.size(), 0.0f);
     }
     hot.fill_tau(s, s.size(), {}, scratch);

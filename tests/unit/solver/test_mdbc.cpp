@@ -46,7 +46,7 @@ void finish(ParticleState& s) {
   for (std::size_t r = 0; r < s.rho.size(); ++r) s.id.push_back(r);
   s.mk.assign(s.rho.size(), 0);
   s.owned = s.rho.size();
-  s.has_normal = true;
+  s.set_has(Field::normal, true);
 }
 
 MdbcSettings settings(int dim, bool cubic, double dp) {
