@@ -48,7 +48,8 @@ void BM_SolidCylinder(benchmark::State& state) {
   NodeGrid grid = make_grid(1.0 / static_cast<double>(state.range(0)));
   const Pen pen = fluid_pen();
   for (auto _ : state) {
-    const DrawResult r = draw_cylinder(grid, pen, {{0.5, 0.5, 0}, {0.5, 0.5, 1}, 0.5, false, false});
+    const DrawResult r =
+        draw_cylinder(grid, pen, {{0.5, 0.5, 0}, {0.5, 0.5, 1}, 0.5, false, false});
     benchmark::DoNotOptimize(r.nodes);
   }
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(grid.node_count()));

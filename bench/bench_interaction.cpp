@@ -61,8 +61,9 @@ Pass& pass(const std::string& rundir) {
 }
 
 void per_pair(benchmark::State& state, const InteractionCount& count) {
-  state.counters["ns/pair"] = benchmark::Counter(static_cast<double>(count.pairs) * 1e-9,
-                                                 benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns/pair"] =
+      benchmark::Counter(static_cast<double>(count.pairs) * 1e-9,
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void whole_pass(benchmark::State& state, const std::string& rundir) {
@@ -76,8 +77,8 @@ void whole_pass(benchmark::State& state, const std::string& rundir) {
   const double n = static_cast<double>(p.s.size());
   state.counters["particles"] = n;
   state.counters["pairs/particle"] = static_cast<double>(count.pairs) / (passes * n);
-  state.counters["ns/particle"] =
-      benchmark::Counter(passes * n * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["ns/particle"] = benchmark::Counter(
+      passes * n * 1e-9, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   per_pair(state, count);
 }
 
@@ -96,7 +97,8 @@ void fluid_targets(benchmark::State& state, const std::string& rundir) {
   p.interactor->release();
   state.counters["targets"] = static_cast<double>(targets.size());
   state.counters["pairs/target"] =
-      static_cast<double>(count.pairs) / (static_cast<double>(state.iterations()) * static_cast<double>(targets.size()));
+      static_cast<double>(count.pairs) /
+      (static_cast<double>(state.iterations()) * static_cast<double>(targets.size()));
   per_pair(state, count);
 }
 
@@ -115,14 +117,19 @@ int main(int argc, char** argv) {
     }
   }
   if (rundirs.empty()) {
-    std::fprintf(stderr, "usage: bench_interaction RUNDIR [RUNDIR ...] [--threads N] [benchmark flags]\n");
+    std::fprintf(stderr,
+                 "usage: bench_interaction RUNDIR [RUNDIR ...] [--threads N] [benchmark flags]\n");
     return 2;
   }
   for (const std::string& dir : rundirs) {
     benchmark::RegisterBenchmark(("pass/" + dir).c_str(), whole_pass, dir)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MinTime(2.0);
     benchmark::RegisterBenchmark(("fluid/" + dir).c_str(), fluid_targets, dir)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MinTime(2.0);
   }
   int n = static_cast<int>(rest.size());
   benchmark::Initialize(&n, rest.data());

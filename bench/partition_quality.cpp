@@ -36,8 +36,10 @@ void measure(const std::string& dir, bool header_row) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   if (rank == 0 && header_row)
-    std::printf("method,ranks,particles,max_over_mean,halo_over_owned,max_halo_over_owned,neighbours_mean,neighbours_max,"
-                "halo_bytes_per_step_mean,halo_bytes_per_step_max,partition_seconds,migrated\n");
+    std::printf(
+        "method,ranks,particles,max_over_mean,halo_over_owned,max_halo_over_owned,neighbours_mean,"
+        "neighbours_max,"
+        "halo_bytes_per_step_mean,halo_bytes_per_step_max,partition_seconds,migrated\n");
   const CaseDef c = read_case_file((std::filesystem::path(dir) / "case.xml").string());
   FluidExtent extent{true, 0, 0};
   const ResolvedConstants k = resolve_constants(c, extent);
@@ -47,14 +49,17 @@ void measure(const std::string& dir, bool header_row) {
   const IoComm io = IoComm::over(MPI_COMM_WORLD);
   const ParticleFileHeader header = read_particle_header(initial, io);
   const std::uint64_t total = header.total();
-  const std::uint64_t first = total * static_cast<std::uint64_t>(rank) / static_cast<std::uint64_t>(size);
-  const std::uint64_t last = total * static_cast<std::uint64_t>(rank + 1) / static_cast<std::uint64_t>(size);
+  const std::uint64_t first =
+      total * static_cast<std::uint64_t>(rank) / static_cast<std::uint64_t>(size);
+  const std::uint64_t last =
+      total * static_cast<std::uint64_t>(rank + 1) / static_cast<std::uint64_t>(size);
   ParticleState s = state_from_arrays(read_particle_rows(initial, {first, last - first}, io));
 
   Decomposition d(MPI_COMM_WORLD, grid, grid.span);
   Timer t;
   std::unordered_map<std::uint64_t, double> count;
-  for (std::size_t r = 0; r < s.owned; ++r) count[d.block_of(s.pos[3 * r], s.pos[3 * r + 1], s.pos[3 * r + 2])] += 1;
+  for (std::size_t r = 0; r < s.owned; ++r)
+    count[d.block_of(s.pos[3 * r], s.pos[3 * r + 1], s.pos[3 * r + 2])] += 1;
   std::vector<std::uint64_t> blocks;
   std::vector<double> weights;
   for (const auto& [b, w] : count) {
@@ -77,7 +82,8 @@ void measure(const std::string& dir, bool header_row) {
   const double owned = static_cast<double>(s.owned);
   const double ratio = owned > 0 ? static_cast<double>(halo.halo_size()) / owned : 0;
   double v_max[4] = {owned, ratio, static_cast<double>(halo.neighbour_ranks()), bytes};
-  double v_sum[5] = {owned, static_cast<double>(halo.halo_size()), static_cast<double>(halo.neighbour_ranks()), bytes,
+  double v_sum[5] = {owned, static_cast<double>(halo.halo_size()),
+                     static_cast<double>(halo.neighbour_ranks()), bytes,
                      static_cast<double>(migrated)};
   MPI_Allreduce(MPI_IN_PLACE, v_max, 4, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   MPI_Allreduce(MPI_IN_PLACE, v_sum, 5, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
@@ -85,9 +91,9 @@ void measure(const std::string& dir, bool header_row) {
   MPI_Allreduce(MPI_IN_PLACE, &partition_seconds, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   if (rank == 0) {
     const double mean = v_sum[0] / size;
-    std::printf("hsfc,%d,%.0f,%.4f,%.4f,%.4f,%.2f,%.0f,%.0f,%.0f,%.4f,%.0f\n", size, v_sum[0], v_max[0] / mean,
-                v_sum[1] / v_sum[0], v_max[1], v_sum[2] / size, v_max[2], v_sum[3] / size, v_max[3], partition_seconds,
-                v_sum[4]);
+    std::printf("hsfc,%d,%.0f,%.4f,%.4f,%.4f,%.2f,%.0f,%.0f,%.0f,%.4f,%.0f\n", size, v_sum[0],
+                v_max[0] / mean, v_sum[1] / v_sum[0], v_max[1], v_sum[2] / size, v_max[2],
+                v_sum[3] / size, v_max[3], partition_seconds, v_sum[4]);
   }
 
   // The slab decomposition: particles per block column bx, cut into N runs of columns.
@@ -128,8 +134,9 @@ void measure(const std::string& dir, bool header_row) {
       max_bytes = std::max(max_bytes, halo_r * record_bytes);
       neighbours += nb;
     }
-    std::printf("slab,%d,%.0f,%.4f,%.4f,%.4f,%.2f,%d,%.0f,%.0f,0,0\n", size, all, max_owned / (all / size),
-                halo_sum / all, max_ratio, neighbours / size, size > 2 ? 2 : size - 1, bytes_sum / size, max_bytes);
+    std::printf("slab,%d,%.0f,%.4f,%.4f,%.4f,%.2f,%d,%.0f,%.0f,0,0\n", size, all,
+                max_owned / (all / size), halo_sum / all, max_ratio, neighbours / size,
+                size > 2 ? 2 : size - 1, bytes_sum / size, max_bytes);
   }
 }
 
@@ -144,7 +151,8 @@ int main(int argc, char** argv) {
     MPI_Finalize();
     return 2;
   }
-  measure(argv[1], argc > 2 && std::string(argv[2]) == "--header");  // Zoltan is freed before MPI ends
+  measure(argv[1],
+          argc > 2 && std::string(argv[2]) == "--header");  // Zoltan is freed before MPI ends
   MPI_Finalize();
   return 0;
 }

@@ -78,24 +78,29 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
     r.mdbc = true;
     r.normals = compute_boundary_normals(particles, grid, c, r.domain, 2.0 * r.constants.h);
     if (r.normals.thin_wall > 0)
-      r.warnings.push_back(
-          "mDBC: " + std::to_string(r.normals.thin_wall) + " particles of fluid-facing wall layers have fewer than " +
-          std::to_string(r.normals.layers_needed) +
-          " boundary layers behind them (the kernel support, 2h): mDBC gives a wall the fluid's pressure and no "
-          "more, so water can be pushed through a thinner wall; draw the walls thicker (<layers vdp=\"0,1,2\"/> "
-          "inside each drawbox) or use Boundary 1");
+      r.warnings.push_back("mDBC: " + std::to_string(r.normals.thin_wall) +
+                           " particles of fluid-facing wall layers have fewer than " +
+                           std::to_string(r.normals.layers_needed) +
+                           " boundary layers behind them (the kernel support, 2h): mDBC gives a "
+                           "wall the fluid's pressure and no "
+                           "more, so water can be pushed through a thinner wall; draw the walls "
+                           "thicker (<layers vdp=\"0,1,2\"/> "
+                           "inside each drawbox) or use Boundary 1");
     if (r.normals.moving_slot_nodes > 0) {
       const NormalsReport& w = r.normals;
       char where[160];
-      std::snprintf(where, sizeof where, "(%.6g, %.6g, %.6g), %d node%s wide", w.slot_at.x, w.slot_at.y, w.slot_at.z,
-                    w.slot_width, w.slot_width == 1 ? "" : "s");
-      r.warnings.push_back(
-          "mDBC: " + std::to_string(w.moving_slot_nodes) + " lattice nodes open to the fluid lie in slots narrower "
-          "than the kernel support (2h) between the moving mkbound " + std::to_string(w.slot_mkbound[0]) +
-          " and mkbound " + std::to_string(w.slot_mkbound[1]) + ", the first at " + where +
-          ": under mDBC the moving body pumps water through such a slot (to behind a paddle); draw the body to "
-          "meet the other boundary (a paddle from the bed up, the bed drawn after it so that it keeps its top "
-          "row) or leave a clearance of 2h or more");
+      std::snprintf(where, sizeof where, "(%.6g, %.6g, %.6g), %d node%s wide", w.slot_at.x,
+                    w.slot_at.y, w.slot_at.z, w.slot_width, w.slot_width == 1 ? "" : "s");
+      r.warnings.push_back("mDBC: " + std::to_string(w.moving_slot_nodes) +
+                           " lattice nodes open to the fluid lie in slots narrower "
+                           "than the kernel support (2h) between the moving mkbound " +
+                           std::to_string(w.slot_mkbound[0]) + " and mkbound " +
+                           std::to_string(w.slot_mkbound[1]) + ", the first at " + where +
+                           ": under mDBC the moving body pumps water through such a slot (to "
+                           "behind a paddle); draw the body to "
+                           "meet the other boundary (a paddle from the bed up, the bed drawn after "
+                           "it so that it keeps its top "
+                           "row) or leave a clearance of 2h or more");
     }
   }
   r.particle_bytes = particles.arrays.size() * (8 + 1 + 2 + 24 + 12 + 4 + (r.mdbc ? 12 : 0));
@@ -119,8 +124,8 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
     write_normals_vtp(geometry + "/Normals.vtp", particles.arrays);
     r.files.push_back("geometry/Normals.vtp");
   }
-  write_particle_file((std::filesystem::path(outdir) / "initial.h5").string(),
-                      header_for(r, c), particles.arrays, 0);
+  write_particle_file((std::filesystem::path(outdir) / "initial.h5").string(), header_for(r, c),
+                      particles.arrays, 0);
   r.files.push_back("initial.h5");
   resolve_into_document(doc, c, r.constants, r.domain);
   doc.save((std::filesystem::path(outdir) / "case.xml").string());
@@ -135,13 +140,15 @@ std::string format_report(const GenerateReport& r) {
   const ResolvedConstants& k = r.constants;
   std::uint64_t total = 0;
   for (auto n : r.counts) total += n;
-  std::snprintf(line, sizeof line, "Case %s: %dD, dp %g, h %.6g, cs %.6g m/s, B %.6g Pa, hswl %.6g m\n",
+  std::snprintf(line, sizeof line,
+                "Case %s: %dD, dp %g, h %.6g, cs %.6g m/s, B %.6g Pa, hswl %.6g m\n",
                 r.case_def.path.c_str(), k.dim, k.dp, k.h, k.cs, k.b, k.hswl);
   o << line;
-  std::snprintf(line, sizeof line, "Particles: %llu (fixed %llu, moving %llu, floating %llu, fluid %llu)\n",
-                static_cast<unsigned long long>(total), static_cast<unsigned long long>(r.counts[0]),
-                static_cast<unsigned long long>(r.counts[1]), static_cast<unsigned long long>(r.counts[2]),
-                static_cast<unsigned long long>(r.counts[3]));
+  std::snprintf(
+      line, sizeof line, "Particles: %llu (fixed %llu, moving %llu, floating %llu, fluid %llu)\n",
+      static_cast<unsigned long long>(total), static_cast<unsigned long long>(r.counts[0]),
+      static_cast<unsigned long long>(r.counts[1]), static_cast<unsigned long long>(r.counts[2]),
+      static_cast<unsigned long long>(r.counts[3]));
   o << line;
   for (const MkBlock& b : r.blocks) {
     std::snprintf(line, sizeof line, "  %-8s mk%s %-3d (mk %u): %llu particles, ids %llu..%llu\n",
@@ -151,22 +158,24 @@ std::string format_report(const GenerateReport& r) {
                   static_cast<unsigned long long>(b.begin + b.count - 1));
     o << line;
   }
-  std::snprintf(line, sizeof line, "Domain: (%.6g, %.6g, %.6g) - (%.6g, %.6g, %.6g)\n", r.domain[0].x,
-                r.domain[0].y, r.domain[0].z, r.domain[1].x, r.domain[1].y, r.domain[1].z);
+  std::snprintf(line, sizeof line, "Domain: (%.6g, %.6g, %.6g) - (%.6g, %.6g, %.6g)\n",
+                r.domain[0].x, r.domain[0].y, r.domain[0].z, r.domain[1].x, r.domain[1].y,
+                r.domain[1].z);
   o << line;
-  std::snprintf(line, sizeof line,
-                "Mass: fluid %.6g kg, bound %.6g kg; lattice nodes %llu\n", k.massfluid, k.massbound,
-                static_cast<unsigned long long>(r.lattice_nodes));
+  std::snprintf(line, sizeof line, "Mass: fluid %.6g kg, bound %.6g kg; lattice nodes %llu\n",
+                k.massfluid, k.massbound, static_cast<unsigned long long>(r.lattice_nodes));
   o << line;
   if (r.mdbc) {
     std::snprintf(line, sizeof line,
-                  "mDBC normals: %llu boundary particles (%llu beyond reach of the fluid: zero); wet lattice nodes %llu\n",
+                  "mDBC normals: %llu boundary particles (%llu beyond reach of the fluid: zero); "
+                  "wet lattice nodes %llu\n",
                   static_cast<unsigned long long>(r.normals.with_normal),
                   static_cast<unsigned long long>(r.normals.without),
                   static_cast<unsigned long long>(r.normals.wet_nodes));
     o << line;
   }
-  std::snprintf(line, sizeof line, "Memory: particle arrays %.1f MB, peak resident %.1f MB; time %.2f s\n",
+  std::snprintf(line, sizeof line,
+                "Memory: particle arrays %.1f MB, peak resident %.1f MB; time %.2f s\n",
                 r.particle_bytes / 1e6, peak_rss_bytes() / 1e6, r.seconds);
   o << line;
   for (const std::string& w : r.warnings) o << "warning: " << w << "\n";

@@ -13,7 +13,8 @@ int main(int argc, char** argv) {
       "run directory (case.xml resolved, initial.h5, geometry/*.vtp)."};
   std::string case_path, outdir;
   bool quiet = false;
-  app.add_option("CASE", case_path, "case definition XML (e.g. cases/dambreak2d/dambreak2d_Def.xml)")
+  app.add_option("CASE", case_path,
+                 "case definition XML (e.g. cases/dambreak2d/dambreak2d_Def.xml)")
       ->required();
   app.add_option("OUTDIR", outdir, "run directory to write (created if missing)")->required();
   app.add_flag("-q,--quiet", quiet, "print only warnings and errors");
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
     const sph::gencase::GenerateReport r = sph::gencase::generate_case(case_path, outdir);
     const std::string summary = sph::gencase::format_report(r);
     if (quiet) {
-      for (const std::string& w : r.warnings) std::fprintf(stderr, "gencase: warning: %s\n", w.c_str());
+      for (const std::string& w : r.warnings)
+        std::fprintf(stderr, "gencase: warning: %s\n", w.c_str());
     } else {
       std::fputs(summary.c_str(), stdout);
       std::printf("Wrote %s/:", outdir.c_str());

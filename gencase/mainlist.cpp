@@ -34,11 +34,11 @@ std::vector<std::string> tokens(const XmlElement* e) {
 
 const std::set<std::string>& not_yet_commands() {
   static const std::set<std::string> s = {
-      "drawellipsoid", "drawpyramid",  "drawprism",    "drawline",     "drawtriangle",
-      "drawbeach",     "drawextrude",  "drawfileply",  "drawfilevtk",  "drawpoint",
-      "drawpoints",    "fillpoint",    "fillvoidpoint", "setboxlimitmode", "rotateline",
-      "matrixsave",    "matrixload",   "runlist",      "newvar",       "setdpctes",
-      "statesave",     "stateload",    "redraw",       "redrawnear",   "setmknextbound",
+      "drawellipsoid",  "drawpyramid",   "drawprism",     "drawline",        "drawtriangle",
+      "drawbeach",      "drawextrude",   "drawfileply",   "drawfilevtk",     "drawpoint",
+      "drawpoints",     "fillpoint",     "fillvoidpoint", "setboxlimitmode", "rotateline",
+      "matrixsave",     "matrixload",    "runlist",       "newvar",          "setdpctes",
+      "statesave",      "stateload",     "redraw",        "redrawnear",      "setmknextbound",
       "setmknextfluid", "setmkbackvoid", "setfrdrawmode", "clipbox"};
   return s;
 }
@@ -60,14 +60,29 @@ class Interpreter {
   /// The attributes each command and each child element takes.
   static const std::map<std::string, std::vector<const char*>>& attribute_table() {
     static const std::map<std::string, std::vector<const char*>> t = {
-        {"setmkfluid", {"mk"}}, {"setmkbound", {"mk"}}, {"setmkvoid", {}},
-        {"setdrawmode", {"mode"}}, {"setshapemode", {}}, {"move", {"x", "y", "z"}},
-        {"scale", {"x", "y", "z"}}, {"rotate", {"ang", "x", "y", "z"}}, {"matrixreset", {}},
-        {"drawbox", {}}, {"drawcylinder", {"radius", "mask"}}, {"drawsphere", {"radius"}},
-        {"drawfilestl", {"file", "autofill"}}, {"fillbox", {"x", "y", "z"}},
-        {"shapeout", {"file", "reset"}}, {"point", {"x", "y", "z"}}, {"size", {"x", "y", "z"}},
-        {"endpoint", {"x", "y", "z"}}, {"boxfill", {}}, {"modefill", {}}, {"layers", {"vdp"}},
-        {"drawmove", {"x", "y", "z"}}, {"drawrotate", {"angx", "angy", "angz"}},
+        {"setmkfluid", {"mk"}},
+        {"setmkbound", {"mk"}},
+        {"setmkvoid", {}},
+        {"setdrawmode", {"mode"}},
+        {"setshapemode", {}},
+        {"move", {"x", "y", "z"}},
+        {"scale", {"x", "y", "z"}},
+        {"rotate", {"ang", "x", "y", "z"}},
+        {"matrixreset", {}},
+        {"drawbox", {}},
+        {"drawcylinder", {"radius", "mask"}},
+        {"drawsphere", {"radius"}},
+        {"drawfilestl", {"file", "autofill"}},
+        {"fillbox", {"x", "y", "z"}},
+        {"shapeout", {"file", "reset"}},
+        {"point", {"x", "y", "z"}},
+        {"size", {"x", "y", "z"}},
+        {"endpoint", {"x", "y", "z"}},
+        {"boxfill", {}},
+        {"modefill", {}},
+        {"layers", {"vdp"}},
+        {"drawmove", {"x", "y", "z"}},
+        {"drawrotate", {"angx", "angy", "angz"}},
         {"drawscale", {"x", "y", "z"}}};
     return t;
   }
@@ -84,7 +99,9 @@ class Interpreter {
         std::string list;
         for (const char* ok : it->second) list += (list.empty() ? "" : ", ") + std::string(ok);
         doc_.fail(e, "attribute '" + name + "' of <" + e->Name() + "> is not supported",
-                  list.empty() ? "remove it" : "check the spelling; <" + std::string(e->Name()) + "> takes " + list);
+                  list.empty()
+                      ? "remove it"
+                      : "check the spelling; <" + std::string(e->Name()) + "> takes " + list);
       }
     }
     for (const XmlElement* c : active_children(e)) check_element_attributes(c);
@@ -106,7 +123,9 @@ class Interpreter {
     if (name == "scale") return compose(e, Transform::scaling(attr_vec3(doc_, e)));
     if (name == "rotate") {
       const Vec3 axis = attr_vec3(doc_, e);
-      if (norm(axis) == 0) doc_.fail(e, "the rotation axis (x, y, z) is zero", "give the axis direction, e.g. x=\"0\" y=\"0\" z=\"1\"");
+      if (norm(axis) == 0)
+        doc_.fail(e, "the rotation axis (x, y, z) is zero",
+                  "give the axis direction, e.g. x=\"0\" y=\"0\" z=\"1\"");
       return compose(e, Transform::rotation(attr_double(doc_, e, "ang"), axis));
     }
     if (name == "matrixreset") {
@@ -132,22 +151,29 @@ class Interpreter {
     const int count = kind == PenKind::kFluid ? case_.mkfluid_count : case_.mkbound_count;
     if (mk < 0 || mk >= count) {
       doc_.fail(e, "mk=" + std::to_string(mk) + " is outside 0.." + std::to_string(count - 1),
-                std::string("raise <mkconfig ") + (kind == PenKind::kFluid ? "fluidcount" : "boundcount") +
+                std::string("raise <mkconfig ") +
+                    (kind == PenKind::kFluid ? "fluidcount" : "boundcount") +
                     "> or use a smaller mk");
     }
     pen_.kind = kind;
     pen_.mk_local = static_cast<int>(mk);
     // DualSPHysics numbering: fluid mk = mkfluid + 1, boundary mk = mkbound + fluidcount + 1.
-    pen_.code = static_cast<NodeCode>(kind == PenKind::kFluid ? mk + 1 : mk + case_.mkfluid_count + 1);
+    pen_.code =
+        static_cast<NodeCode>(kind == PenKind::kFluid ? mk + 1 : mk + case_.mkfluid_count + 1);
   }
 
   void set_draw_mode(const XmlElement* e) {
     const std::string mode = attr_string(doc_, e, "mode");
-    if (mode == "full") pen_.mode = DrawMode::kFull;
-    else if (mode == "solid") pen_.mode = DrawMode::kSolid;
-    else if (mode == "face") pen_.mode = DrawMode::kFace;
-    else if (mode == "wire") doc_.fail(e, "draw mode \"wire\" is not supported yet", "use full, solid or face");
-    else doc_.fail(e, "unknown draw mode \"" + mode + "\"", "use full, solid or face");
+    if (mode == "full")
+      pen_.mode = DrawMode::kFull;
+    else if (mode == "solid")
+      pen_.mode = DrawMode::kSolid;
+    else if (mode == "face")
+      pen_.mode = DrawMode::kFace;
+    else if (mode == "wire")
+      doc_.fail(e, "draw mode \"wire\" is not supported yet", "use full, solid or face");
+    else
+      doc_.fail(e, "unknown draw mode \"" + mode + "\"", "use full, solid or face");
   }
 
   void set_shape_mode(const XmlElement* e) {
@@ -155,23 +181,35 @@ class Interpreter {
     shape_.actual = shape_.dp = false;
     shape_.bound = false;
     for (const std::string& t : tokens(e)) {
-      if (t == "actual") shape_.actual = true;
-      else if (t == "dp") shape_.dp = true;
-      else if (t == "bound") shape_.bound = true;
-      else if (t == "fluid") shape_.fluid = true;
-      else if (t == "void") shape_.empty = true;
-      else if (t == "all") shape_.bound = shape_.fluid = shape_.empty = true;
-      else if (t == "null") shape_.bound = shape_.fluid = shape_.empty = false;
-      else doc_.fail(e, "unknown shape mode \"" + t + "\"", "use actual, dp, bound, fluid, void, all or null");
+      if (t == "actual")
+        shape_.actual = true;
+      else if (t == "dp")
+        shape_.dp = true;
+      else if (t == "bound")
+        shape_.bound = true;
+      else if (t == "fluid")
+        shape_.fluid = true;
+      else if (t == "void")
+        shape_.empty = true;
+      else if (t == "all")
+        shape_.bound = shape_.fluid = shape_.empty = true;
+      else if (t == "null")
+        shape_.bound = shape_.fluid = shape_.empty = false;
+      else
+        doc_.fail(e, "unknown shape mode \"" + t + "\"",
+                  "use actual, dp, bound, fluid, void, all or null");
     }
     if (!shape_.actual && !shape_.dp) shape_.actual = true;
   }
 
-  void compose(const XmlElement*, const Transform& t) { pen_.transform = pen_.transform.then_local(t); }
+  void compose(const XmlElement*, const Transform& t) {
+    pen_.transform = pen_.transform.then_local(t);
+  }
 
   void require_pen(const XmlElement* e) {
     if (pen_.kind == PenKind::kNone) {
-      doc_.fail(e, "nothing selected to draw with", "add <setmkfluid mk=\"0\"/> or <setmkbound mk=\"0\"/> before it");
+      doc_.fail(e, "nothing selected to draw with",
+                "add <setmkfluid mk=\"0\"/> or <setmkbound mk=\"0\"/> before it");
     }
   }
 
@@ -181,7 +219,8 @@ class Interpreter {
     const XmlElement* size = optional_child(doc_, e, "size");
     const XmlElement* end = optional_child(doc_, e, "endpoint");
     if (size && end) doc_.fail(end, "both <size> and <endpoint> are given", "keep one of them");
-    if (!size && !end) doc_.fail(e, "missing <size> (or <endpoint>)", "add <size x=\"..\" y=\"..\" z=\"..\"/>");
+    if (!size && !end)
+      doc_.fail(e, "missing <size> (or <endpoint>)", "add <size x=\"..\" y=\"..\" z=\"..\"/>");
     return {p, size ? attr_vec3(doc_, size) : attr_vec3(doc_, end) - p};
   }
 
@@ -189,8 +228,9 @@ class Interpreter {
     for (const XmlElement* c : active_children(e)) {
       if (allowed.count(c->Name()) == 0) {
         const bool later = std::string(c->Name()) == "layers" || std::string(c->Name()) == "depth";
-        doc_.fail(c, "<" + std::string(c->Name()) + "> inside <" + e->Name() + "> is " +
-                         (later ? "not supported yet" : "not supported"),
+        doc_.fail(c,
+                  "<" + std::string(c->Name()) + "> inside <" + e->Name() + "> is " +
+                      (later ? "not supported yet" : "not supported"),
                   "remove it, or rename it <_" + std::string(c->Name()) + "> to comment it out");
       }
     }
@@ -209,9 +249,10 @@ class Interpreter {
                 "move the shape or widen <definition> pointmin/pointmax");
     }
     if (r.clipped) {
-      result_.warnings.push_back(doc_.where(e).describe() +
-                                 ": the shape extends past the domain [pointmin, pointmax]; the part "
-                                 "outside takes no particles");
+      result_.warnings.push_back(
+          doc_.where(e).describe() +
+          ": the shape extends past the domain [pointmin, pointmax]; the part "
+          "outside takes no particles");
     }
     if (pen_.kind == PenKind::kFluid && r.nodes == 0) {
       doc_.fail(e, "this fluid shape takes no lattice node",
@@ -239,11 +280,14 @@ class Interpreter {
       } else if (const auto it = faces.find(t); it != faces.end()) {
         box.faces |= it->second;
       } else {
-        doc_.fail(fill, "unknown box fill \"" + t + "\"", "use solid, or faces joined by |: bottom, top, left, right, front, back, all");
+        doc_.fail(fill, "unknown box fill \"" + t + "\"",
+                  "use solid, or faces joined by |: bottom, top, left, right, front, back, all");
       }
     }
-    if (!box.solid && box.faces == 0) doc_.fail(fill, "empty <boxfill>", "write solid or a list of faces");
-    if (box.solid && box.faces != 0) doc_.fail(fill, "<boxfill> mixes solid and faces", "write either solid or faces");
+    if (!box.solid && box.faces == 0)
+      doc_.fail(fill, "empty <boxfill>", "write solid or a list of faces");
+    if (box.solid && box.faces != 0)
+      doc_.fail(fill, "<boxfill> mixes solid and faces", "write either solid or faces");
     if (!pen_.transform.axis_aligned() && pen_.transform.uniform_scale() <= 0) {
       doc_.fail(e, "a rotated box under a non-uniform <scale> is not supported yet",
                 "scale x, y and z by the same factor, or give the box its final size");
@@ -253,13 +297,15 @@ class Interpreter {
     std::vector<double> layers{0.0};
     if (const XmlElement* l = optional_child(doc_, e, "layers")) {
       if (box.solid && pen_.mode != DrawMode::kFace) {
-        doc_.fail(l, "<layers> apply to the faces of a box", "use a face list in <boxfill>, or setdrawmode face");
+        doc_.fail(l, "<layers> apply to the faces of a box",
+                  "use a face list in <boxfill>, or setdrawmode face");
       }
       layers.clear();
       for (const std::string& t : tokens_of(attr_string(doc_, l, "vdp"), ",")) {
         double v = 0;
         if (!parse_double(t, v) || std::abs(v) > 100) {
-          doc_.fail(l, "layer \"" + t + "\" is not a number of dp", "write offsets in dp such as vdp=\"0,1,2\"");
+          doc_.fail(l, "layer \"" + t + "\" is not a number of dp",
+                    "write offsets in dp such as vdp=\"0,1,2\"");
         }
         layers.push_back(v);
       }
@@ -289,22 +335,30 @@ class Interpreter {
     check_transform_for_curved(e);
     CylinderShape cyl;
     cyl.radius = attr_double(doc_, e, "radius");
-    if (!(cyl.radius > 0)) doc_.fail(e, "radius must be positive", "give radius=\"...\" above zero");
+    if (!(cyl.radius > 0))
+      doc_.fail(e, "radius must be positive", "give radius=\"...\" above zero");
     std::vector<const XmlElement*> points;
     for (const XmlElement* c : active_children(e)) points.push_back(c);
-    if (points.size() != 2) doc_.fail(e, "a cylinder needs two <point> on its axis", "give the centres of both ends");
+    if (points.size() != 2)
+      doc_.fail(e, "a cylinder needs two <point> on its axis", "give the centres of both ends");
     cyl.p1 = attr_vec3(doc_, points[0]);
     cyl.p2 = attr_vec3(doc_, points[1]);
-    if (cyl.p1 == cyl.p2) doc_.fail(points[1], "the two axis points are the same", "give the centres of both ends");
+    if (cyl.p1 == cyl.p2)
+      doc_.fail(points[1], "the two axis points are the same", "give the centres of both ends");
     if (has_attr(e, "mask")) {
       for (const std::string& t : tokens_of(e->Attribute("mask"))) {
-        if (t == "1") cyl.mask_first = true;
-        else if (t == "2") cyl.mask_second = true;
-        else doc_.fail(e, "mask \"" + t + "\" is not a cylinder cover", "use 1 (cover at the first point), 2 (at the second) or \"1 | 2\"");
+        if (t == "1")
+          cyl.mask_first = true;
+        else if (t == "2")
+          cyl.mask_second = true;
+        else
+          doc_.fail(e, "mask \"" + t + "\" is not a cylinder cover",
+                    "use 1 (cover at the first point), 2 (at the second) or \"1 | 2\"");
       }
     }
     const DrawResult r = draw_cylinder(grid_, pen_, cyl);
-    finish_draw(e, r, cylinder_surface(pen_, cyl, 0), cylinder_surface(pen_, cyl, 0.5 * grid_.dp()));
+    finish_draw(e, r, cylinder_surface(pen_, cyl, 0),
+                cylinder_surface(pen_, cyl, 0.5 * grid_.dp()));
   }
 
   void draw_sphere_command(const XmlElement* e) {
@@ -333,7 +387,8 @@ class Interpreter {
     TriangleMesh mesh = read_stl(path.string());
     // Own transformation of the file: scale, then rotate (x, y, z), then move; then the pen's.
     Transform own;
-    if (const XmlElement* m = optional_child(doc_, e, "drawmove")) own = Transform::translation(attr_vec3(doc_, m, false));
+    if (const XmlElement* m = optional_child(doc_, e, "drawmove"))
+      own = Transform::translation(attr_vec3(doc_, m, false));
     if (const XmlElement* r = optional_child(doc_, e, "drawrotate")) {
       own = own.then_local(Transform::rotation(attr_double_or(doc_, r, "angz", 0), {0, 0, 1}));
       own = own.then_local(Transform::rotation(attr_double_or(doc_, r, "angy", 0), {0, 1, 0}));
@@ -358,11 +413,16 @@ class Interpreter {
     FillModes modes;
     const XmlElement* mf = required_child(doc_, e, "modefill");
     for (const std::string& t : tokens(mf)) {
-      if (t == "void") modes.empty = true;
-      else if (t == "fluid") modes.fluid = true;
-      else if (t == "bound") modes.bound = true;
-      else if (t == "border") doc_.fail(mf, "modefill \"border\" is not supported yet", "use void, fluid or bound");
-      else doc_.fail(mf, "unknown modefill \"" + t + "\"", "use void, fluid or bound joined by |");
+      if (t == "void")
+        modes.empty = true;
+      else if (t == "fluid")
+        modes.fluid = true;
+      else if (t == "bound")
+        modes.bound = true;
+      else if (t == "border")
+        doc_.fail(mf, "modefill \"border\" is not supported yet", "use void, fluid or bound");
+      else
+        doc_.fail(mf, "unknown modefill \"" + t + "\"", "use void, fluid or bound joined by |");
     }
     if (!pen_.transform.axis_aligned()) {
       doc_.fail(e, "a rotated <fillbox> is not supported yet", "add <matrixreset/> before it");
@@ -376,9 +436,12 @@ class Interpreter {
       limits.hi[a] = grid_.snap(a, h[a]);
     }
     if (grid_.dim() == 2) limits.lo[1] = limits.hi[1] = 0;
-    const std::uint64_t n = flood_fill(grid_, pen_, pen_.transform.apply(seed), limits, modes, case_.mkfluid_count);
+    const std::uint64_t n =
+        flood_fill(grid_, pen_, pen_.transform.apply(seed), limits, modes, case_.mkfluid_count);
     if (n == 0) {
-      doc_.fail(e, "the fill took no node: its seed point is outside the box or on a node the modefill does not allow",
+      doc_.fail(e,
+                "the fill took no node: its seed point is outside the box or on a node the "
+                "modefill does not allow",
                 "put the seed (fillbox x y z) inside the region to fill");
     }
   }
@@ -413,7 +476,8 @@ class Interpreter {
 
 MainlistResult run_mainlist(const XmlDoc& doc, const CaseDef& c, NodeGrid& grid) {
   const XmlElement* root = doc.root("case");
-  const XmlElement* geometry = required_child(doc, required_child(doc, root, "casedef"), "geometry");
+  const XmlElement* geometry =
+      required_child(doc, required_child(doc, root, "casedef"), "geometry");
   const XmlElement* commands = required_child(doc, geometry, "commands");
   const XmlElement* mainlist = required_child(doc, commands, "mainlist");
   return Interpreter(doc, c, grid).run(mainlist);

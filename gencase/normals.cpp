@@ -10,12 +10,13 @@ namespace {
 
 /// The slots of NormalsReport::moving_slot_nodes: along each axis, a run of wet nodes closed on
 /// both sides by boundary nodes of different mk, at least one moving, narrower than `reach`.
-void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector<std::uint8_t>& wet, double reach,
-                       NormalsReport& report) {
+void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector<std::uint8_t>& wet,
+                       double reach, NormalsReport& report) {
   const auto n = grid.size();
   const bool three = grid.dim() == 3;
   const auto last_fluid = static_cast<NodeCode>(c.mkfluid_count);
-  const int widest = static_cast<int>(std::ceil(reach / grid.dp() - 1e-9)) - 1;  // width * dp < reach
+  const int widest =
+      static_cast<int>(std::ceil(reach / grid.dp() - 1e-9)) - 1;  // width * dp < reach
   if (widest < 1 || c.motions.empty()) return;
   auto mkbound = [&](NodeCode code) { return static_cast<int>(code) - c.mkfluid_count - 1; };
   auto boundary = [&](NodeCode code) { return code != kEmptyNode && code > last_fluid; };
@@ -56,7 +57,8 @@ void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector
           if (axis == 1 && !three) continue;
           NodeCode ends[2];
           const int width = run_through(at, axis, ends);
-          if (width > widest || !boundary(ends[0]) || !boundary(ends[1]) || ends[0] == ends[1]) continue;
+          if (width > widest || !boundary(ends[0]) || !boundary(ends[1]) || ends[0] == ends[1])
+            continue;
           const bool moving0 = c.is_moving_bound(mkbound(ends[0]));
           if (!moving0 && !c.is_moving_bound(mkbound(ends[1]))) continue;
           ++count;
@@ -82,8 +84,9 @@ void find_moving_slots(const NodeGrid& grid, const CaseDef& c, const std::vector
 
 }  // namespace
 
-NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid, const CaseDef& c,
-                                       const std::array<Vec3, 2>& domain, double reach) {
+NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid,
+                                       const CaseDef& c, const std::array<Vec3, 2>& domain,
+                                       double reach) {
   NormalsReport report;
   const auto n = grid.size();
   const double dp = grid.dp();
@@ -94,7 +97,8 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
   auto inside_domain = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
     const Vec3 x = grid.position(i, j, k);
     return x.x >= domain[0].x - tol && x.x <= domain[1].x + tol && x.z >= domain[0].z - tol &&
-           x.z <= domain[1].z + tol && (!three || (x.y >= domain[0].y - tol && x.y <= domain[1].y + tol));
+           x.z <= domain[1].z + tol &&
+           (!three || (x.y >= domain[0].y - tol && x.y <= domain[1].y + tol));
   };
 
   // Flood fill from the fluid nodes, one axis step at a time, through fluid and empty nodes.
@@ -114,9 +118,11 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
   for (std::size_t head = 0; head < queue.size(); ++head) {
     const std::uint64_t q = queue[head];
     const std::int64_t i = static_cast<std::int64_t>(q % static_cast<std::uint64_t>(nx));
-    const std::int64_t j = static_cast<std::int64_t>((q / static_cast<std::uint64_t>(nx)) % static_cast<std::uint64_t>(ny));
+    const std::int64_t j = static_cast<std::int64_t>((q / static_cast<std::uint64_t>(nx)) %
+                                                     static_cast<std::uint64_t>(ny));
     const std::int64_t k = static_cast<std::int64_t>(q / static_cast<std::uint64_t>(nx * ny));
-    const std::int64_t step[6][3] = {{1, 0, 0}, {-1, 0, 0}, {0, 0, 1}, {0, 0, -1}, {0, 1, 0}, {0, -1, 0}};
+    const std::int64_t step[6][3] = {{1, 0, 0},  {-1, 0, 0}, {0, 0, 1},
+                                     {0, 0, -1}, {0, 1, 0},  {0, -1, 0}};
     for (int s = 0; s < (three ? 6 : 4); ++s) {
       const std::int64_t a = i + step[s][0], b = j + step[s][1], e = k + step[s][2];
       if (a < 0 || b < 0 || e < 0 || a >= n[0] || b >= n[1] || e >= n[2]) continue;
@@ -153,7 +159,8 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
     if (t != ParticleType::kFixed) ++moving;
     const Vec3 x{a.pos[3 * r], a.pos[3 * r + 1], a.pos[3 * r + 2]};
     const NodeCode own = a.mk[r];
-    const std::int64_t ci = grid.snap(0, x.x), cj = three ? grid.snap(1, x.y) : 0, ck = grid.snap(2, x.z);
+    const std::int64_t ci = grid.snap(0, x.x), cj = three ? grid.snap(1, x.y) : 0,
+                       ck = grid.snap(2, x.z);
     // The nearest points; several at the same distance (a convex edge or corner, where the
     // faces of the wet region are equally near) add up to the corner's point.
     double best = std::numeric_limits<double>::infinity();
@@ -162,16 +169,20 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
     const double same = 1e-6 * dp * dp;
     const std::int64_t jlo = three ? std::max<std::int64_t>(cj - span, 0) : 0;
     const std::int64_t jhi = three ? std::min<std::int64_t>(cj + span, n[1] - 1) : 0;
-    for (std::int64_t k = std::max<std::int64_t>(ck - span, 0); k <= std::min<std::int64_t>(ck + span, n[2] - 1); ++k)
+    for (std::int64_t k = std::max<std::int64_t>(ck - span, 0);
+         k <= std::min<std::int64_t>(ck + span, n[2] - 1); ++k)
       for (std::int64_t j = jlo; j <= jhi; ++j)
-        for (std::int64_t i = std::max<std::int64_t>(ci - span, 0); i <= std::min<std::int64_t>(ci + span, n[0] - 1); ++i) {
+        for (std::int64_t i = std::max<std::int64_t>(ci - span, 0);
+             i <= std::min<std::int64_t>(ci + span, n[0] - 1); ++i) {
           const std::uint64_t node = grid.index(i, j, k);
           const NodeCode code = grid.at(node);
           if (!wet[node] && !(moving_code[code] && code != own)) continue;
           const Vec3 w = grid.position(i, j, k);
-          const Vec3 q{std::clamp(x.x, w.x - half, w.x + half), three ? std::clamp(x.y, w.y - half, w.y + half) : x.y,
+          const Vec3 q{std::clamp(x.x, w.x - half, w.x + half),
+                       three ? std::clamp(x.y, w.y - half, w.y + half) : x.y,
                        std::clamp(x.z, w.z - half, w.z + half)};
-          const double d2 = (q.x - x.x) * (q.x - x.x) + (q.y - x.y) * (q.y - x.y) + (q.z - x.z) * (q.z - x.z);
+          const double d2 =
+              (q.x - x.x) * (q.x - x.x) + (q.y - x.y) * (q.y - x.y) + (q.z - x.z) * (q.z - x.z);
           if (d2 < best - same) {
             best = d2;
             nearest[0] = q;
@@ -179,7 +190,9 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
           } else if (d2 <= best + same && ties < 8) {
             bool seen = false;
             for (int t = 0; t < ties; ++t)
-              seen = seen || (std::abs(nearest[t].x - q.x) + std::abs(nearest[t].y - q.y) + std::abs(nearest[t].z - q.z) < 1e-6 * dp);
+              seen = seen || (std::abs(nearest[t].x - q.x) + std::abs(nearest[t].y - q.y) +
+                                  std::abs(nearest[t].z - q.z) <
+                              1e-6 * dp);
             if (!seen) nearest[ties++] = q;
           }
         }

@@ -13,10 +13,10 @@ namespace sph::gencase {
 
 /// What compute_boundary_normals() found (for the report).
 struct NormalsReport {
-  std::uint64_t wet_nodes = 0;     ///< lattice nodes fluid can reach
-  std::uint64_t with_normal = 0;   ///< boundary particles given a normal
-  std::uint64_t without = 0;       ///< boundary particles beyond reach of any wet node
-  std::uint64_t moving = 0;        ///< moving boundary particles among them
+  std::uint64_t wet_nodes = 0;    ///< lattice nodes fluid can reach
+  std::uint64_t with_normal = 0;  ///< boundary particles given a normal
+  std::uint64_t without = 0;      ///< boundary particles beyond reach of any wet node
+  std::uint64_t moving = 0;       ///< moving boundary particles among them
   /// Boundary layers a flat wall needs so that the support of a fluid particle dp/2 off its
   /// surface holds boundary particles to within dp/2 of its edge, ceil(2h/dp - 3/2) (a layer
   /// further out lies where the kernel is under 1 % of its centre value): 2 in 2D and 3D at
@@ -59,7 +59,8 @@ struct NormalsReport {
 /// wet region on two opposite sides (the middle of a thin plate wet on both) gets a zero
 /// normal: it keeps the dynamic boundary condition. Slots next to moving boundaries are counted
 /// (NormalsReport::moving_slot_nodes).
-NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid, const CaseDef& c,
-                                       const std::array<Vec3, 2>& domain, double reach);
+NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& grid,
+                                       const CaseDef& c, const std::array<Vec3, 2>& domain,
+                                       double reach);
 
 }  // namespace sph::gencase

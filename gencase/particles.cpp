@@ -1,9 +1,9 @@
 #include "gencase/particles.hpp"
 
+#include <omp.h>
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <omp.h>
 
 namespace sph::gencase {
 namespace {
@@ -54,7 +54,8 @@ GeneratedParticles collect_particles(const NodeGrid& grid, const CaseDef& c) {
     return a.type != b.type ? a.type < b.type : a.mk < b.mk;
   });
   std::vector<std::int32_t> block_of(kCodeSpace, -1);
-  for (std::size_t b = 0; b < out.blocks.size(); ++b) block_of[out.blocks[b].mk] = static_cast<std::int32_t>(b);
+  for (std::size_t b = 0; b < out.blocks.size(); ++b)
+    block_of[out.blocks[b].mk] = static_cast<std::int32_t>(b);
   const std::size_t nblocks = out.blocks.size();
 
   // Pass 2: counts per (slab, block); offsets by prefix sums in (block, slab) order.
@@ -144,14 +145,19 @@ void set_initial_density(GeneratedParticles& p, const NodeGrid& grid, const Case
   const double dp = grid.dp();
   auto column = [&](std::uint64_t r) {
     const auto i = static_cast<std::int64_t>(std::llround((a.pos[3 * r] - origin.x) / dp));
-    const auto j = grid.dim() == 2 ? 0 : static_cast<std::int64_t>(std::llround((a.pos[3 * r + 1] - origin.y) / dp));
+    const auto j =
+        grid.dim() == 2
+            ? 0
+            : static_cast<std::int64_t>(std::llround((a.pos[3 * r + 1] - origin.y) / dp));
     return static_cast<std::size_t>(i + n[0] * j);
   };
   const std::uint8_t fluid = static_cast<std::uint8_t>(ParticleType::kFluid);
   if (mode != 1) {
-    column_top.assign(static_cast<std::size_t>(n[0] * n[1]), -std::numeric_limits<double>::infinity());
+    column_top.assign(static_cast<std::size_t>(n[0] * n[1]),
+                      -std::numeric_limits<double>::infinity());
     for (std::uint64_t r = 0; r < a.size(); ++r) {
-      if (a.type[r] == fluid) column_top[column(r)] = std::max(column_top[column(r)], a.pos[3 * r + 2]);
+      if (a.type[r] == fluid)
+        column_top[column(r)] = std::max(column_top[column(r)], a.pos[3 * r + 2]);
     }
   }
   const double rho0 = k.rho0, g = k.gravity_norm, b = k.b, inv_gamma = 1.0 / k.gamma;
@@ -165,8 +171,10 @@ void set_initial_density(GeneratedParticles& p, const NodeGrid& grid, const Case
     const std::int64_t i0 = static_cast<std::int64_t>(own % static_cast<std::size_t>(n[0]));
     const std::int64_t j0 = static_cast<std::int64_t>(own / static_cast<std::size_t>(n[0]));
     double top = -std::numeric_limits<double>::infinity();
-    for (std::int64_t j = std::max<std::int64_t>(0, j0 - reach); j <= std::min(n[1] - 1, j0 + reach); ++j) {
-      for (std::int64_t i = std::max<std::int64_t>(0, i0 - reach); i <= std::min(n[0] - 1, i0 + reach); ++i) {
+    for (std::int64_t j = std::max<std::int64_t>(0, j0 - reach);
+         j <= std::min(n[1] - 1, j0 + reach); ++j) {
+      for (std::int64_t i = std::max<std::int64_t>(0, i0 - reach);
+           i <= std::min(n[0] - 1, i0 + reach); ++i) {
         top = std::max(top, column_top[static_cast<std::size_t>(i + n[0] * j)]);
       }
     }

@@ -13,8 +13,8 @@ namespace sph::gencase {
 /// A run of particles with one mk: rows [begin, begin + count).
 struct MkBlock {
   ParticleType type = ParticleType::kFixed;
-  int mk_local = 0;         ///< mkbound or mkfluid
-  std::uint16_t mk = 0;     ///< stored mk
+  int mk_local = 0;      ///< mkbound or mkfluid
+  std::uint16_t mk = 0;  ///< stored mk
   std::uint64_t begin = 0;
   std::uint64_t count = 0;
 };

@@ -16,7 +16,7 @@ enum class PenKind { kNone, kFluid, kBound, kVoid };
 
 struct Pen {
   PenKind kind = PenKind::kNone;
-  int mk_local = 0;       ///< mkfluid or mkbound as written in the XML
+  int mk_local = 0;            ///< mkfluid or mkbound as written in the XML
   NodeCode code = kEmptyNode;  ///< the stored mk (DualSPHysics numbering), 0 for void
   DrawMode mode = DrawMode::kFull;
   Transform transform;

@@ -3,11 +3,11 @@
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkFloatArray.h>
-#include <vtkPointData.h>
-#include <vtkTypeUInt64Array.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkTypeUInt64Array.h>
 #include <vtkUnsignedShortArray.h>
 
 #include "core/error.hpp"
@@ -42,7 +42,8 @@ void write_shapes_vtp(const std::string& path, const std::vector<ShapeRecord>& s
 void write_normals_vtp(const std::string& path, const ParticleArrays& a) {
   std::vector<std::size_t> rows;
   for (std::size_t r = 0; r < a.size(); ++r)
-    if (a.normal[3 * r] != 0.0f || a.normal[3 * r + 1] != 0.0f || a.normal[3 * r + 2] != 0.0f) rows.push_back(r);
+    if (a.normal[3 * r] != 0.0f || a.normal[3 * r + 1] != 0.0f || a.normal[3 * r + 2] != 0.0f)
+      rows.push_back(r);
   const auto n = static_cast<vtkIdType>(rows.size());
   vtkNew<vtkPolyData> poly;
   vtkNew<vtkPoints> points;

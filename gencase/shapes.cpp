@@ -25,9 +25,12 @@ IndexBox clip_and_flag(const NodeGrid& grid, const IndexBox& raw, DrawResult& re
 /// Which signed distances a draw mode takes (half = dp/2).
 bool mode_takes(DrawMode mode, double d, double half) {
   switch (mode) {
-    case DrawMode::kFull: return d <= kOnSurface * 2 * half;
-    case DrawMode::kSolid: return d <= -half;
-    case DrawMode::kFace: return d > -half && d <= half;
+    case DrawMode::kFull:
+      return d <= kOnSurface * 2 * half;
+    case DrawMode::kSolid:
+      return d <= -half;
+    case DrawMode::kFace:
+      return d > -half && d <= half;
   }
   return false;
 }
@@ -145,8 +148,14 @@ DrawResult draw_box(NodeGrid& grid, const Pen& pen, const BoxShape& box) {
     unsigned face = 0;
     for (int a = 0; a < 3; ++a) {
       const double u = dot(p - w.origin, unit[a]);
-      if (-u > d) { d = -u; face = low_face[a]; }
-      if (u - len[a] > d) { d = u - len[a]; face = high_face[a]; }
+      if (-u > d) {
+        d = -u;
+        face = low_face[a];
+      }
+      if (u - len[a] > d) {
+        d = u - len[a];
+        face = high_face[a];
+      }
     }
     return mode_takes(mode, d, half) && (mode != DrawMode::kFace || (faces & face));
   });
@@ -192,8 +201,9 @@ DrawResult draw_sphere(NodeGrid& grid, const Pen& pen, const SphereShape& sphere
   DrawResult result;
   const IndexBox b = candidates(grid, c - Vec3{r, r, r}, c + Vec3{r, r, r}, result);
   const double half = 0.5 * grid.dp();
-  result.nodes = paint_where(grid, b, pen.code,
-                             [&](const Vec3& p) { return mode_takes(pen.mode, norm(p - c) - r, half); });
+  result.nodes = paint_where(grid, b, pen.code, [&](const Vec3& p) {
+    return mode_takes(pen.mode, norm(p - c) - r, half);
+  });
   return result;
 }
 
@@ -288,12 +298,15 @@ TriangleMesh sphere_surface(const Pen& pen, const SphereShape& sphere, double gr
     const double theta = std::numbers::pi * i / kRings;
     for (int s = 0; s < kSegments; ++s) {
       const double phi = 2 * std::numbers::pi * s / kSegments;
-      m.vertices.push_back(c + Vec3{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
-                                    std::cos(theta)} * r);
+      m.vertices.push_back(c + Vec3{std::sin(theta) * std::cos(phi),
+                                    std::sin(theta) * std::sin(phi), std::cos(theta)} *
+                                   r);
     }
   }
   m.vertices.push_back(c - Vec3{0, 0, r});
-  const auto ring = [](int i, int s) { return static_cast<std::uint32_t>(1 + (i - 1) * kSegments + (s % kSegments)); };
+  const auto ring = [](int i, int s) {
+    return static_cast<std::uint32_t>(1 + (i - 1) * kSegments + (s % kSegments));
+  };
   const auto bottom = static_cast<std::uint32_t>(m.vertices.size() - 1);
   for (int s = 0; s < kSegments; ++s) {
     m.triangles.push_back({0, ring(1, s), ring(1, s + 1)});

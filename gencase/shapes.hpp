@@ -14,7 +14,12 @@ namespace sph::gencase {
 
 /// Box faces, as in <boxfill>: left/right = x min/max, front/back = y min/max, bottom/top = z.
 enum BoxFace : unsigned {
-  kFaceLeft = 1, kFaceRight = 2, kFaceFront = 4, kFaceBack = 8, kFaceBottom = 16, kFaceTop = 32,
+  kFaceLeft = 1,
+  kFaceRight = 2,
+  kFaceFront = 4,
+  kFaceBack = 8,
+  kFaceBottom = 16,
+  kFaceTop = 32,
   kFaceAll = 63
 };
 

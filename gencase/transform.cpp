@@ -55,7 +55,9 @@ Vec3 Transform::apply_linear(const Vec3& v) const {
           m_[2][0] * v.x + m_[2][1] * v.y + m_[2][2] * v.z};
 }
 
-Vec3 Transform::apply(const Vec3& p) const { return apply_linear(p) + t_; }
+Vec3 Transform::apply(const Vec3& p) const {
+  return apply_linear(p) + t_;
+}
 
 Transform Transform::inverse() const {
   const auto& a = m_;
@@ -63,11 +65,14 @@ Transform Transform::inverse() const {
                      a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
                      a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
   Transform r;
-  r.m_ = {{{(a[1][1] * a[2][2] - a[1][2] * a[2][1]) / det, (a[0][2] * a[2][1] - a[0][1] * a[2][2]) / det,
+  r.m_ = {{{(a[1][1] * a[2][2] - a[1][2] * a[2][1]) / det,
+            (a[0][2] * a[2][1] - a[0][1] * a[2][2]) / det,
             (a[0][1] * a[1][2] - a[0][2] * a[1][1]) / det},
-           {(a[1][2] * a[2][0] - a[1][0] * a[2][2]) / det, (a[0][0] * a[2][2] - a[0][2] * a[2][0]) / det,
+           {(a[1][2] * a[2][0] - a[1][0] * a[2][2]) / det,
+            (a[0][0] * a[2][2] - a[0][2] * a[2][0]) / det,
             (a[0][2] * a[1][0] - a[0][0] * a[1][2]) / det},
-           {(a[1][0] * a[2][1] - a[1][1] * a[2][0]) / det, (a[0][1] * a[2][0] - a[0][0] * a[2][1]) / det,
+           {(a[1][0] * a[2][1] - a[1][1] * a[2][0]) / det,
+            (a[0][1] * a[2][0] - a[0][0] * a[2][1]) / det,
             (a[0][0] * a[1][1] - a[0][1] * a[1][0]) / det}}};
   r.t_ = -r.apply_linear(t_);
   return r;
@@ -97,6 +102,8 @@ double Transform::uniform_scale() const {
   return l0;
 }
 
-bool Transform::identity() const { return axis_aligned() && uniform_scale() == 1 && t_ == Vec3{}; }
+bool Transform::identity() const {
+  return axis_aligned() && uniform_scale() == 1 && t_ == Vec3{};
+}
 
 }  // namespace sph::gencase

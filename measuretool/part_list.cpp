@@ -18,7 +18,9 @@ long part_index(const std::string& name) {
   return index ? *index : -1;
 }
 
-std::string part_name(long index) { return sph::part_file_name(static_cast<int>(index)); }
+std::string part_name(long index) {
+  return sph::part_file_name(static_cast<int>(index));
+}
 
 }  // namespace
 

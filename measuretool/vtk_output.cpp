@@ -18,8 +18,8 @@
 #include <system_error>
 
 #include "core/error.hpp"
-#include "vtk/vtp_writer.hpp"
 #include "io/atomic_file.hpp"
+#include "vtk/vtp_writer.hpp"
 
 namespace sph::measure {
 

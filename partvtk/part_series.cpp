@@ -28,7 +28,9 @@ std::string window_text(std::optional<int> first, std::optional<int> last) {
 
 }  // namespace
 
-std::optional<int> part_index(const std::string& name) { return sph::part_index(name); }
+std::optional<int> part_index(const std::string& name) {
+  return sph::part_index(name);
+}
 
 std::vector<PartFile> list_parts(const std::string& rundir) {
   std::error_code ec;

@@ -174,7 +174,9 @@ vtkSmartPointer<vtkPolyData> excluded_polydata(const std::vector<ExcludedParticl
 
 void write_polydata(const std::string& temporary, const std::string& final_path, vtkPolyData* poly,
                     Compressor compressor) {
-  write_vtp(temporary, poly, compressor == Compressor::kLz4 ? VtpCompressor::kLz4 : VtpCompressor::kZLib, final_path);
+  write_vtp(temporary, poly,
+            compressor == Compressor::kLz4 ? VtpCompressor::kLz4 : VtpCompressor::kZLib,
+            final_path);
 }
 
 }  // namespace sph::partvtk

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make pkg-config
+  cmake g++ make pkg-config clang-format
   libopenmpi-dev openmpi-bin libhdf5-openmpi-dev hdf5-tools
   libtrilinos-zoltan-dev libptscotch-dev libscotch-dev
   libcgal-dev libtinyxml2-dev libvtk9-dev libcli11-dev

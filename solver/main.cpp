@@ -31,8 +31,10 @@ int main(int argc, char** argv) {
   app.add_option("RUNDIR", o.rundir, "run directory (case.xml + initial.h5)")->required();
   app.add_option("--tmax", tmax, "simulated time to reach, s (default: TimeMax of the case)");
   app.add_option("--tout", tout, "time between part files, s (default: TimeOut of the case)");
-  app.add_option("--threads", o.threads, "OpenMP threads per rank; 0 = all cores")->check(CLI::NonNegativeNumber);
-  app.add_option("--steps", o.max_steps, "stop after this many steps (benchmarks)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", o.threads, "OpenMP threads per rank; 0 = all cores")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--steps", o.max_steps, "stop after this many steps (benchmarks)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--balance-tolerance", o.balance_tolerance,
                  "repartition when max/mean particles per rank passes this (default 1.2)")
       ->check(CLI::Range(1.0, 100.0));
@@ -59,12 +61,14 @@ int main(int argc, char** argv) {
   const int rank = world.rank(), size = world.size();
   // With several ranks a failure on one rank stops the whole job (MPI_Abort: the others may
   // be waiting in a collective call, and must not hang); the message names the rank.
-  const std::string tool = size > 1 ? "solver (rank " + std::to_string(rank) + " of " + std::to_string(size) + ")"
-                                    : std::string("solver");
+  const std::string tool =
+      size > 1 ? "solver (rank " + std::to_string(rank) + " of " + std::to_string(size) + ")"
+               : std::string("solver");
   const int code = sph::run_guarded(tool.c_str(), [&]() {
     sph::solver::Simulation sim(o);
     const sph::solver::RunResult r = sim.run();
-    return r.exit_reason == "finished" || r.exit_reason == "step limit" ? sph::kExitOk : sph::kExitStopped;
+    return r.exit_reason == "finished" || r.exit_reason == "step limit" ? sph::kExitOk
+                                                                        : sph::kExitStopped;
   });
   if (size > 1 && code != sph::kExitOk && code != sph::kExitStopped) {
     std::fflush(stderr);

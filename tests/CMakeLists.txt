@@ -24,3 +24,8 @@ add_subdirectory(mpi_solver)
 add_subdirectory(integration)
 add_subdirectory(validation)
 add_subdirectory(stress)
+
+# The C++ sources stay formatted as .clang-format says (scripts/install_deps.sh installs
+# clang-format; without it the test fails rather than passing unchecked).
+add_test(NAME format_check COMMAND ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+set_tests_properties(format_check PROPERTIES LABELS "format" TIMEOUT 300)

@@ -52,10 +52,10 @@ struct LatticeDefinition {
 
 /// One coordinate of <simulationdomain>: "default", "default+0.1", "default-10%" or a number.
 struct DomainValue {
-  bool relative = true;   ///< to the particles' bounds
-  double offset = 0;      ///< number, or fraction of the extent when percent
+  bool relative = true;  ///< to the particles' bounds
+  double offset = 0;     ///< number, or fraction of the extent when percent
   bool percent = false;
-  double absolute = 0;    ///< when !relative
+  double absolute = 0;  ///< when !relative
 
   /// Resolves against the particles' bound `bound` on an axis of extent `extent`.
   double resolve(double bound, double extent) const {
@@ -68,7 +68,8 @@ struct SimulationDomain {
   std::array<DomainValue, 3> posmax{};
 };
 
-/// An <objreal ref=MKBOUND> of <motion>: which boundary mk moves (its motion is read by the solver).
+/// An <objreal ref=MKBOUND> of <motion>: which boundary mk moves (its motion is read by the
+/// solver).
 struct MotionObject {
   int mkbound = 0;
   int line = 0;
@@ -76,7 +77,7 @@ struct MotionObject {
 
 /// The whole case.
 struct CaseDef {
-  std::string path;  ///< the XML it was read from
+  std::string path;         ///< the XML it was read from
   int mkbound_count = 240;  ///< <mkconfig boundcount>
   int mkfluid_count = 9;    ///< <mkconfig fluidcount>
   Constants constants;

@@ -48,8 +48,9 @@ Constants read_constants(const XmlDoc& doc, const XmlElement* cdef) {
     if (c.lattice_bound != 1 || c.lattice_fluid != 1) {
       const bool known = (c.lattice_bound == 1 || c.lattice_bound == 2) &&
                          (c.lattice_fluid == 1 || c.lattice_fluid == 2);
-      doc.fail(lat, known ? "the staggered lattice (2) is not supported yet"
-                          : "lattice types are 1 (simple cubic) or 2 (staggered)",
+      doc.fail(lat,
+               known ? "the staggered lattice (2) is not supported yet"
+                     : "lattice types are 1 (simple cubic) or 2 (staggered)",
                "use <lattice bound=\"1\" fluid=\"1\"/>");
     }
   }
@@ -65,14 +66,16 @@ Constants read_constants(const XmlDoc& doc, const XmlElement* cdef) {
   require_positive(doc, cdef, "gamma", c.gamma);
   require_positive(doc, cdef, "cflnumber", c.cflnumber);
   if (c.cflnumber > 1) {
-    doc.fail(optional_child(doc, cdef, "cflnumber"), "cflnumber " + format_double(c.cflnumber) + " is above 1",
+    doc.fail(optional_child(doc, cdef, "cflnumber"),
+             "cflnumber " + format_double(c.cflnumber) + " is above 1",
              "use a Courant number in (0, 1], typically 0.2");
   }
   require_positive(doc, cdef, "coefsound", c.coefsound);
   if (const XmlElement* rg = optional_child(doc, cdef, "rhopgradient")) {
     check_attributes(doc, rg, {"value"});
     const long long v = attr_int(doc, rg, "value");
-    if (v < 1 || v > 3) doc.fail(rg, "rhopgradient must be 1, 2 or 3", "2 is the hydrostatic water column");
+    if (v < 1 || v > 3)
+      doc.fail(rg, "rhopgradient must be 1, 2 or 3", "2 is the hydrostatic water column");
     c.rhopgradient = static_cast<int>(v);
   }
   c.hswl = read_auto(doc, cdef, "hswl");
@@ -87,7 +90,8 @@ Constants read_constants(const XmlDoc& doc, const XmlElement* cdef) {
   }
   c.h = read_optional(doc, cdef, "h");
   if (!c.coefh && !c.hdp && !c.h) {
-    doc.fail(cdef, "the smoothing length is not given", "add <coefh value=\"1.2\"/> or <hdp value=\"1.5\"/>");
+    doc.fail(cdef, "the smoothing length is not given",
+             "add <coefh value=\"1.2\"/> or <hdp value=\"1.5\"/>");
   }
   if (c.coefh) require_positive(doc, coefh_e, "coefh", *c.coefh);
   if (c.hdp) require_positive(doc, hdp_e, "hdp", *c.hdp);
@@ -101,7 +105,9 @@ LatticeDefinition read_definition(const XmlDoc& doc, const XmlElement* def) {
   LatticeDefinition d;
   check_attributes(doc, def, {"dp"});
   d.dp = attr_double(doc, def, "dp");
-  if (!(d.dp > 0)) doc.fail(def, "dp = " + format_double(d.dp) + " must be positive", "set dp to the particle spacing, e.g. dp=\"0.01\"");
+  if (!(d.dp > 0))
+    doc.fail(def, "dp = " + format_double(d.dp) + " must be positive",
+             "set dp to the particle spacing, e.g. dp=\"0.01\"");
   const XmlElement* pmin = required_child(doc, def, "pointmin");
   const XmlElement* pmax = required_child(doc, def, "pointmax");
   d.pointmin = attr_vec3(doc, pmin);
@@ -114,13 +120,15 @@ LatticeDefinition read_definition(const XmlDoc& doc, const XmlElement* def) {
   const char* axis = "xyz";
   for (int i = 0; i < 3; ++i) {
     if (d.pointmin[i] > d.pointmax[i]) {
-      doc.fail(pmax, std::string("pointmax ") + axis[i] + "=" + format_double(d.pointmax[i]) +
-                         " is below pointmin " + axis[i] + "=" + format_double(d.pointmin[i]),
+      doc.fail(pmax,
+               std::string("pointmax ") + axis[i] + "=" + format_double(d.pointmax[i]) +
+                   " is below pointmin " + axis[i] + "=" + format_double(d.pointmin[i]),
                "swap the two points or correct the value");
     }
   }
   if (d.pointmin.x == d.pointmax.x || d.pointmin.z == d.pointmax.z) {
-    doc.fail(pmax, "the domain is flat in x or z", "only y may be flat (a 2D case in the x-z plane)");
+    doc.fail(pmax, "the domain is flat in x or z",
+             "only y may be flat (a 2D case in the x-z plane)");
   }
   return d;
 }
@@ -128,7 +136,7 @@ LatticeDefinition read_definition(const XmlDoc& doc, const XmlElement* def) {
 DomainValue parse_domain_value(const XmlDoc& doc, const XmlElement* e, const char* axis) {
   DomainValue v;
   if (!has_attr(e, axis)) return v;  // missing: default
-  std::string text;  // spaces dropped and lower-cased, as DualSPHysics reads it
+  std::string text;                  // spaces dropped and lower-cased, as DualSPHysics reads it
   for (const char ch : std::string(e->Attribute(axis))) {
     if (!std::isspace(static_cast<unsigned char>(ch))) {
       text += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
@@ -172,13 +180,15 @@ SimulationDomain read_domain(const XmlDoc& doc, const XmlElement* sd) {
     if (pmax) d.posmax[i] = parse_domain_value(doc, pmax, axes[i]);
     // The sign says the domain grows: "default - X" for posmin, "default + X" for posmax.
     if (d.posmin[i].relative && d.posmin[i].offset > 0) {
-      doc.fail(pmin, std::string("posmin ") + axes[i] + " = \"" + pmin->Attribute(axes[i]) +
-                         "\" would shrink the domain below the particles",
+      doc.fail(pmin,
+               std::string("posmin ") + axes[i] + " = \"" + pmin->Attribute(axes[i]) +
+                   "\" would shrink the domain below the particles",
                "write \"default - ...\" to widen it");
     }
     if (d.posmax[i].relative && d.posmax[i].offset < 0) {
-      doc.fail(pmax, std::string("posmax ") + axes[i] + " = \"" + pmax->Attribute(axes[i]) +
-                         "\" would shrink the domain below the particles",
+      doc.fail(pmax,
+               std::string("posmax ") + axes[i] + " = \"" + pmax->Attribute(axes[i]) +
+                   "\" would shrink the domain below the particles",
                "write \"default + ...\" to widen it");
     }
   }
@@ -242,8 +252,10 @@ CaseDef read_case(const XmlDoc& doc) {
   c.parameters = read_parameters(doc, params);
   if (c.parameters.shifting != 0 && c.parameters.shift_tfs >= c.dim()) {
     // The free-surface scale (div r - TFS) / (dim - TFS) needs TFS below the bulk's div r = dim.
-    doc.fail(params, "ShiftTFS = " + format_double(c.parameters.shift_tfs) + " is not below the dimension (" +
-                         std::to_string(c.dim()) + "), the divergence of position inside the fluid: no particle would shift",
+    doc.fail(params,
+             "ShiftTFS = " + format_double(c.parameters.shift_tfs) +
+                 " is not below the dimension (" + std::to_string(c.dim()) +
+                 "), the divergence of position inside the fluid: no particle would shift",
              "use 0 (no free-surface detection) or a value below " + std::to_string(c.dim()) +
                  " (usually 1.5 in 2D, 2.75 in 3D)");
   }
@@ -251,6 +263,8 @@ CaseDef read_case(const XmlDoc& doc) {
   return c;
 }
 
-CaseDef read_case_file(const std::string& path) { return read_case(XmlDoc::load(path)); }
+CaseDef read_case_file(const std::string& path) {
+  return read_case(XmlDoc::load(path));
+}
 
 }  // namespace sph

@@ -17,9 +17,8 @@ const std::map<std::string, Rule>& rules() {
       {"case", {{"casedef", "execution"}}},
       {"casedef", {{"constantsdef", "mkconfig", "geometry", "motion", "floatings"}}},
       {"constantsdef",
-       {{"lattice", "gravity", "rhop0", "gamma", "cflnumber", "rhopgradient", "hswl",
-         "speedsystem", "coefsound", "speedsound", "coefh", "hdp", "h", "b", "massbound",
-         "massfluid"}}},
+       {{"lattice", "gravity", "rhop0", "gamma", "cflnumber", "rhopgradient", "hswl", "speedsystem",
+         "coefsound", "speedsound", "coefh", "hdp", "h", "b", "massbound", "massfluid"}}},
       {"mkconfig", {{}}},
       {"geometry", {{"definition", "commands"}}},
       {"definition", {{"pointref", "pointmin", "pointmax"}}},
@@ -72,6 +71,8 @@ void check(const XmlDoc& doc, const XmlElement* e) {
 
 }  // namespace
 
-void check_case_schema(const XmlDoc& doc) { check(doc, doc.root("case")); }
+void check_case_schema(const XmlDoc& doc) {
+  check(doc, doc.root("case"));
+}
 
 }  // namespace sph

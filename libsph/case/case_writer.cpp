@@ -25,8 +25,8 @@ void set_value(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent, const c
 
 }  // namespace
 
-std::array<Vec3, 2> resolve_domain(const SimulationDomain& domain, Vec3 lower, Vec3 upper,
-                                   double h, int dim) {
+std::array<Vec3, 2> resolve_domain(const SimulationDomain& domain, Vec3 lower, Vec3 upper, double h,
+                                   int dim) {
   const double border = 0.05 * h;
   lower = lower - Vec3{border, border, border};
   upper = upper + Vec3{border, border, border};
@@ -74,7 +74,8 @@ void resolve_into_document(XmlDoc& xml, const CaseDef& c, const ResolvedConstant
   tinyxml2::XMLElement* execution = ensure_child(doc, root, "execution");
   tinyxml2::XMLElement* params = ensure_child(doc, execution, "parameters");
   std::set<std::string> present;
-  for (tinyxml2::XMLElement* p = params->FirstChildElement("parameter"); p; p = p->NextSiblingElement("parameter")) {
+  for (tinyxml2::XMLElement* p = params->FirstChildElement("parameter"); p;
+       p = p->NextSiblingElement("parameter")) {
     if (const char* key = p->Attribute("key")) present.insert(key);
   }
   const bool stop_given = present.count("PartsOutMax") || present.count("MinFluidStop");

@@ -19,7 +19,7 @@ void resolve_into_document(XmlDoc& doc, const CaseDef& c, const ResolvedConstant
 /// The simulation domain (DualSPHysics): "default" is the particles' bounds [lower, upper]
 /// padded by 0.05 h; offsets and percentages (of the padded extent) widen it per
 /// <simulationdomain>. In 2D the y settings are ignored.
-std::array<Vec3, 2> resolve_domain(const SimulationDomain& domain, Vec3 lower, Vec3 upper,
-                                   double h, int dim);
+std::array<Vec3, 2> resolve_domain(const SimulationDomain& domain, Vec3 lower, Vec3 upper, double h,
+                                   int dim);
 
 }  // namespace sph

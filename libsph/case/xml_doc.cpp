@@ -19,7 +19,8 @@ XmlDoc XmlDoc::load(const std::string& path) {
   d.path_ = path;
   d.doc_ = std::make_unique<tinyxml2::XMLDocument>();
   const tinyxml2::XMLError err = d.doc_->LoadFile(path.c_str());
-  if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND || err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
+  if (err == tinyxml2::XML_ERROR_FILE_NOT_FOUND ||
+      err == tinyxml2::XML_ERROR_FILE_COULD_NOT_BE_OPENED ||
       err == tinyxml2::XML_ERROR_FILE_READ_ERROR) {
     throw IoError(path, "cannot be read (check permissions)");
   }
@@ -67,7 +68,9 @@ void XmlDoc::save(const std::string& path) const {
   write_file_atomically(path, std::string(printer.CStr(), printer.CStrSize() - 1));
 }
 
-bool is_commented_out(const XmlElement* e) { return e->Name()[0] == '_'; }
+bool is_commented_out(const XmlElement* e) {
+  return e->Name()[0] == '_';
+}
 
 std::vector<const XmlElement*> active_children(const XmlElement* e) {
   std::vector<const XmlElement*> out;
@@ -91,13 +94,17 @@ const XmlElement* optional_child(const XmlDoc& doc, const XmlElement* e, const c
 
 const XmlElement* required_child(const XmlDoc& doc, const XmlElement* e, const char* name) {
   const XmlElement* c = optional_child(doc, e, name);
-  if (!c) doc.fail(e, std::string("missing <") + name + ">", std::string("add <") + name + "> inside it");
+  if (!c)
+    doc.fail(e, std::string("missing <") + name + ">", std::string("add <") + name + "> inside it");
   return c;
 }
 
-bool has_attr(const XmlElement* e, const char* name) { return e->Attribute(name) != nullptr; }
+bool has_attr(const XmlElement* e, const char* name) {
+  return e->Attribute(name) != nullptr;
+}
 
-void check_attributes(const XmlDoc& doc, const XmlElement* e, std::initializer_list<const char*> allowed) {
+void check_attributes(const XmlDoc& doc, const XmlElement* e,
+                      std::initializer_list<const char*> allowed) {
   for (const tinyxml2::XMLAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
     const std::string name = a->Name();
     if (name == "comment" || name == "units_comment") continue;
@@ -109,20 +116,25 @@ void check_attributes(const XmlDoc& doc, const XmlElement* e, std::initializer_l
     }
     if (!known) {
       doc.fail(e, "attribute '" + name + "' of <" + e->Name() + "> is not supported",
-               list.empty() ? "remove it" : "check the spelling; <" + std::string(e->Name()) + "> takes " + list);
+               list.empty() ? "remove it"
+                            : "check the spelling; <" + std::string(e->Name()) + "> takes " + list);
     }
   }
 }
 
 std::string attr_string(const XmlDoc& doc, const XmlElement* e, const char* name) {
   const char* v = e->Attribute(name);
-  if (!v) doc.fail(e, std::string("missing attribute '") + name + "'", std::string("add ") + name + "=\"...\"");
+  if (!v)
+    doc.fail(e, std::string("missing attribute '") + name + "'",
+             std::string("add ") + name + "=\"...\"");
   return v;
 }
 
 static std::string trim(const std::string& s) {
   auto b = std::find_if_not(s.begin(), s.end(), [](unsigned char c) { return std::isspace(c); });
-  auto en = std::find_if_not(s.rbegin(), s.rend(), [](unsigned char c) { return std::isspace(c); }).base();
+  auto en = std::find_if_not(s.rbegin(), s.rend(), [](unsigned char c) {
+              return std::isspace(c);
+            }).base();
   return b < en ? std::string(b, en) : std::string();
 }
 
@@ -168,7 +180,8 @@ long long attr_int(const XmlDoc& doc, const XmlElement* e, const char* name) {
   return out;
 }
 
-long long attr_int_or(const XmlDoc& doc, const XmlElement* e, const char* name, long long fallback) {
+long long attr_int_or(const XmlDoc& doc, const XmlElement* e, const char* name,
+                      long long fallback) {
   return has_attr(e, name) ? attr_int(doc, e, name) : fallback;
 }
 
@@ -178,7 +191,8 @@ bool attr_bool_or(const XmlDoc& doc, const XmlElement* e, const char* name, bool
   std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return std::tolower(c); });
   if (v == "true" || v == "1") return true;
   if (v == "false" || v == "0") return false;
-  doc.fail(e, std::string("attribute ") + name + "=\"" + v + "\" is not a boolean", "write true or false");
+  doc.fail(e, std::string("attribute ") + name + "=\"" + v + "\" is not a boolean",
+           "write true or false");
 }
 
 Vec3 attr_vec3(const XmlDoc& doc, const XmlElement* e, bool required, Vec3 fallback) {

@@ -56,7 +56,8 @@ const XmlElement* required_child(const XmlDoc& doc, const XmlElement* e, const c
 bool has_attr(const XmlElement* e, const char* name);
 /// Fails on an attribute outside `allowed` (comment and units_comment are always allowed),
 /// so a misspelt attribute is reported instead of read as absent.
-void check_attributes(const XmlDoc& doc, const XmlElement* e, std::initializer_list<const char*> allowed);
+void check_attributes(const XmlDoc& doc, const XmlElement* e,
+                      std::initializer_list<const char*> allowed);
 std::string attr_string(const XmlDoc& doc, const XmlElement* e, const char* name);
 double attr_double(const XmlDoc& doc, const XmlElement* e, const char* name);
 double attr_double_or(const XmlDoc& doc, const XmlElement* e, const char* name, double fallback);

@@ -10,8 +10,8 @@ namespace sph {
 /// Where an input problem sits: a file and, for XML, a line and an element name.
 struct SourceLocation {
   std::string file;
-  int line = 0;          ///< 0 when unknown (binary files)
-  std::string element;   ///< XML element or dataset name; empty when not applicable
+  int line = 0;         ///< 0 when unknown (binary files)
+  std::string element;  ///< XML element or dataset name; empty when not applicable
 
   /// "case.xml:12 <drawbox>" style prefix, or just the file.
   std::string describe() const;
@@ -41,7 +41,13 @@ class IoError : public Error {
 
 /// Exit codes shared by all tools.
 /// kExitStopped: the solver stopped the run early (PartsOutMax / MinFluidStop).
-enum ExitCode : int { kExitOk = 0, kExitInput = 2, kExitIo = 3, kExitInternal = 4, kExitStopped = 5 };
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitInput = 2,
+  kExitIo = 3,
+  kExitInternal = 4,
+  kExitStopped = 5
+};
 
 /// Runs `body` and turns any exception into one "tool: error: ..." line on stderr and an exit code.
 template <class F>

@@ -12,18 +12,19 @@ namespace sph {
 namespace {
 
 std::size_t round_up(std::size_t bytes) {
-  return (bytes + ScratchArena::kAlignment - 1) / ScratchArena::kAlignment * ScratchArena::kAlignment;
+  return (bytes + ScratchArena::kAlignment - 1) / ScratchArena::kAlignment *
+         ScratchArena::kAlignment;
 }
 
 }  // namespace
 
 void ScratchArena::FreeBlock::operator()(std::byte* p) const {
-  ::operator delete(p, std::align_val_t{kAlignment});
+  ::operator delete (p, std::align_val_t{kAlignment});
 }
 
 ScratchArena::Block ScratchArena::allocate(std::size_t bytes) {
   // Not value-initialised: the pages are touched by the phase that first uses them.
-  auto* p = static_cast<std::byte*>(::operator new(bytes, std::align_val_t{kAlignment}));
+  auto* p = static_cast<std::byte*>(::operator new (bytes, std::align_val_t{kAlignment}));
   return Block{std::unique_ptr<std::byte, FreeBlock>(p), bytes};
 }
 
@@ -42,7 +43,8 @@ void ScratchArena::reserve(std::size_t bytes) {
 }
 
 void* ScratchArena::take_bytes(std::size_t bytes) {
-  if (depth_ == 0) throw Error("ScratchArena::take: no scope is open (open a ScratchArena::Scope first)");
+  if (depth_ == 0)
+    throw Error("ScratchArena::take: no scope is open (open a ScratchArena::Scope first)");
   const std::size_t need = round_up(bytes == 0 ? 1 : bytes);
   // The top's block, or the first later block with room, or a new one.
   while (block_ < blocks_.size() && offset_ + need > blocks_[block_].size) {
@@ -62,13 +64,20 @@ void* ScratchArena::take_bytes(std::size_t bytes) {
 }
 
 ScratchArena::Scope::Scope(ScratchArena& arena)
-    : arena_(arena), block_(arena.block_), offset_(arena.offset_), in_use_(arena.in_use_), depth_(++arena.depth_) {}
+    : arena_(arena),
+      block_(arena.block_),
+      offset_(arena.offset_),
+      in_use_(arena.in_use_),
+      depth_(++arena.depth_) {}
 
-ScratchArena::Scope::~Scope() { arena_.end_scope(block_, offset_, in_use_, depth_); }
+ScratchArena::Scope::~Scope() {
+  arena_.end_scope(block_, offset_, in_use_, depth_);
+}
 
 void ScratchArena::end_scope(std::size_t block, std::size_t offset, std::size_t in_use, int depth) {
   if (depth != depth_) {
-    std::fprintf(stderr, "ScratchArena: a scope of depth %d ended while depth %d was open\n", depth, depth_);
+    std::fprintf(stderr, "ScratchArena: a scope of depth %d ended while depth %d was open\n", depth,
+                 depth_);
     std::abort();
   }
   --depth_;

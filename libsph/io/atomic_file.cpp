@@ -1,10 +1,10 @@
 #include "io/atomic_file.hpp"
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "core/error.hpp"
 
@@ -29,7 +29,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   const std::string tmp = temporary_path_for(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path, "cannot create the file (does the directory exist and is it writable?)");
+    if (!out)
+      throw IoError(path, "cannot create the file (does the directory exist and is it writable?)");
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {

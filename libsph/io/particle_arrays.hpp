@@ -23,7 +23,7 @@ struct ParticleFileHeader {
   double time = 0;
   std::int64_t step = 0;
   std::array<std::uint64_t, kParticleTypeCount> counts{};  ///< global counts per ParticleType
-  std::string kernel = "wendland";                          ///< "wendland" or "cubic"
+  std::string kernel = "wendland";                         ///< "wendland" or "cubic"
   double rho0 = 1000;
   double cs = 0;
   double gamma = 7;

@@ -163,12 +163,18 @@ void write_header(hid_t file, const ParticleFileHeader& h) {
 /// Memory and file (little-endian) types of an extra column's elements.
 std::pair<hid_t, hid_t> extra_types(ExtraColumn::Type t) {
   switch (t) {
-    case ExtraColumn::Type::kF64: return {H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE};
-    case ExtraColumn::Type::kF32: return {H5T_NATIVE_FLOAT, H5T_IEEE_F32LE};
-    case ExtraColumn::Type::kU64: return {H5T_NATIVE_UINT64, H5T_STD_U64LE};
-    case ExtraColumn::Type::kU32: return {H5T_NATIVE_UINT32, H5T_STD_U32LE};
-    case ExtraColumn::Type::kU16: return {H5T_NATIVE_UINT16, H5T_STD_U16LE};
-    case ExtraColumn::Type::kU8: return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
+    case ExtraColumn::Type::kF64:
+      return {H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE};
+    case ExtraColumn::Type::kF32:
+      return {H5T_NATIVE_FLOAT, H5T_IEEE_F32LE};
+    case ExtraColumn::Type::kU64:
+      return {H5T_NATIVE_UINT64, H5T_STD_U64LE};
+    case ExtraColumn::Type::kU32:
+      return {H5T_NATIVE_UINT32, H5T_STD_U32LE};
+    case ExtraColumn::Type::kU16:
+      return {H5T_NATIVE_UINT16, H5T_STD_U16LE};
+    case ExtraColumn::Type::kU8:
+      return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
   }
   return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
 }
@@ -197,7 +203,8 @@ void write_contents(const std::string& temporary, const ParticleFileHeader& h,
   for (const Stored& c : columns)
     h5::write_rows(file.get(), c.column, c.file_type, rows, c.data, comm);
   if (with_normal)
-    h5::write_rows(file.get(), {"normal", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows, a.normal.data(), comm);
+    h5::write_rows(file.get(), {"normal", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows,
+                   a.normal.data(), comm);
   for (const ExtraColumn& c : extra) {
     const auto [mem, stored] = extra_types(c.type);
     h5::write_rows(file.get(), {c.name.c_str(), mem, c.width}, stored, rows, c.data, comm);
@@ -434,7 +441,8 @@ void write_particle_file(const std::string& path, const ParticleFileHeader& head
   if (!problem.empty()) throw IoError(path, "not written: " + problem);
 
   // The normals are written when any rank holds them; then every rank with rows must.
-  int normal_flags[2] = {local.normal.empty() ? 0 : 1, local.normal.empty() && local.size() > 0 ? 1 : 0};
+  int normal_flags[2] = {local.normal.empty() ? 0 : 1,
+                         local.normal.empty() && local.size() > 0 ? 1 : 0};
   if (comm.parallel) MPI_Allreduce(MPI_IN_PLACE, normal_flags, 2, MPI_INT, MPI_MAX, comm.comm);
   const bool any_normal = normal_flags[0] != 0;
   if (any_normal && normal_flags[1] != 0)

@@ -29,8 +29,8 @@ struct CellGrid {
   /// radius, 3^dim cells) or 2 (cells of half the radius: 5^dim cells of an eighth the
   /// volume each in 3D, so 42 % fewer candidate pairs in 3D and 31 % in 2D).
   std::int32_t span = 1;
-  CellCoords n{1, 1, 1};       ///< cells per axis (n[1] == 1 in 2D)
-  int dim = 3;                 ///< 2 (x-z plane) or 3
+  CellCoords n{1, 1, 1};  ///< cells per axis (n[1] == 1 in 2D)
+  int dim = 3;            ///< 2 (x-z plane) or 3
   /// A sub-grid (one rank's part of the global grid) keeps the global origin and numbering:
   /// global cell (ix, iy, iz) is local cell (ix, iy, iz) - first. `whole` is the global grid's
   /// n. A particle's global cell is computed (and clamped) exactly as on the global grid, so

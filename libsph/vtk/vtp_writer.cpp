@@ -27,10 +27,12 @@ void write_vtp(const std::string& file, vtkPolyData* poly, VtpCompressor compres
   errno = 0;
   if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
     const int err = errno;
-    const std::string as = file != reported_path ? " (as its temporary " + file + ")" : std::string();
-    throw IoError(reported_path, "VTK could not write the file" + as +
-                                     (err != 0 ? ": " + std::generic_category().message(err)
-                                               : std::string(": disk full or directory not writable?")));
+    const std::string as =
+        file != reported_path ? " (as its temporary " + file + ")" : std::string();
+    throw IoError(reported_path,
+                  "VTK could not write the file" + as +
+                      (err != 0 ? ": " + std::generic_category().message(err)
+                                : std::string(": disk full or directory not writable?")));
   }
 }
 

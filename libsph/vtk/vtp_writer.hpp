@@ -19,6 +19,7 @@ void write_vtp(const std::string& file, vtkPolyData* poly, VtpCompressor compres
                const std::string& reported_path);
 
 /// Writes `poly` to a temporary beside `path` and renames it onto `path` when complete.
-void write_vtp_atomically(const std::string& path, vtkPolyData* poly, VtpCompressor compressor = VtpCompressor::kZLib);
+void write_vtp_atomically(const std::string& path, vtkPolyData* poly,
+                          VtpCompressor compressor = VtpCompressor::kZLib);
 
 }  // namespace sph

@@ -45,18 +45,23 @@ GaugeTiming read_timing(const XmlDoc& doc, const XmlElement* e, GaugeTiming t) {
   if (const XmlElement* c = optional_child(doc, e, "savevtkpart")) {
     check_attributes(doc, c, {"value"});
     if (attr_bool_or(doc, c, "value", false))
-      doc.fail(c, "savevtkpart=\"true\" is not supported yet", "set it to false; measuretool --vtk writes the points");
+      doc.fail(c, "savevtkpart=\"true\" is not supported yet",
+               "set it to false; measuretool --vtk writes the points");
   }
-  if (!(t.compute_dt >= 0)) doc.fail(e, "computedt must not be negative", "give a time in seconds, 0 for every step");
+  if (!(t.compute_dt >= 0))
+    doc.fail(e, "computedt must not be negative", "give a time in seconds, 0 for every step");
   if (!(t.output_dt >= 0)) doc.fail(e, "outputdt must not be negative", "give a time in seconds");
   return t;
 }
 
 bool safe_name(const std::string& n) {
   if (n.empty() || n.size() > 100) return false;
-  return std::all_of(n.begin(), n.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
-  }) && n != "." && n != "..";
+  return std::all_of(n.begin(), n.end(),
+                     [](char c) {
+                       return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                              (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+                     }) &&
+         n != "." && n != "..";
 }
 
 std::string number(double v) {
@@ -74,8 +79,8 @@ struct Sampled {
 
 }  // namespace
 
-std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp, double mass_fluid,
-                                  double time_out) {
+std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp,
+                                  double mass_fluid, double time_out) {
   std::vector<GaugeDef> out;
   const XmlDoc doc = XmlDoc::load(case_xml);
   const XmlElement* root = doc.root("case");
@@ -93,28 +98,36 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
     GaugeDef g;
     g.line = e->GetLineNum();
     if (kind == "maxz" || kind == "force" || kind == "mesh")
-      doc.fail(e, "the gauge type <" + kind + "> is not supported yet", "use swl or velocity gauges");
+      doc.fail(e, "the gauge type <" + kind + "> is not supported yet",
+               "use swl or velocity gauges");
     if (kind != "swl" && kind != "velocity")
-      doc.fail(e, "<" + kind + "> is not a gauge type", "use <swl> or <velocity> (or <default> for the common timing)");
+      doc.fail(e, "<" + kind + "> is not a gauge type",
+               "use <swl> or <velocity> (or <default> for the common timing)");
     check_attributes(doc, e, {"name"});
     g.name = attr_string(doc, e, "name");
     if (!safe_name(g.name))
-      doc.fail(e, "the gauge name '" + g.name + "' cannot name a file", "use letters, digits, '_', '-' and '.'");
-    if (!names.insert(g.name).second) doc.fail(e, "a second gauge is named '" + g.name + "'", "give each gauge its own name");
+      doc.fail(e, "the gauge name '" + g.name + "' cannot name a file",
+               "use letters, digits, '_', '-' and '.'");
+    if (!names.insert(g.name).second)
+      doc.fail(e, "a second gauge is named '" + g.name + "'", "give each gauge its own name");
     g.timing = read_timing(doc, e, base);
-    const std::set<std::string> timing = {"computedt", "computetime", "output", "outputdt", "outputtime", "savevtkpart"};
+    const std::set<std::string> timing = {"computedt", "computetime", "output",
+                                          "outputdt",  "outputtime",  "savevtkpart"};
     if (kind == "velocity") {
       g.kind = GaugeDef::Kind::kVelocity;
       for (const XmlElement* c : active_children(e))
         if (!timing.count(c->Name()) && std::strcmp(c->Name(), "point") != 0)
-          doc.fail(c, std::string("<") + c->Name() + "> is not part of a velocity gauge", "give <point x y z/> and timing elements");
+          doc.fail(c, std::string("<") + c->Name() + "> is not part of a velocity gauge",
+                   "give <point x y z/> and timing elements");
       g.point = attr_vec3(doc, required_child(doc, e, "point"));
     } else {
       g.kind = GaugeDef::Kind::kSwl;
       for (const XmlElement* c : active_children(e)) {
         const std::string n = c->Name();
-        if (!timing.count(n) && n != "point0" && n != "point2" && n != "pointdp" && n != "masslimit")
-          doc.fail(c, "<" + n + "> is not part of an swl gauge", "give point0, point2, pointdp, masslimit and timing elements");
+        if (!timing.count(n) && n != "point0" && n != "point2" && n != "pointdp" &&
+            n != "masslimit")
+          doc.fail(c, "<" + n + "> is not part of an swl gauge",
+                   "give point0, point2, pointdp, masslimit and timing elements");
       }
       g.point0 = attr_vec3(doc, required_child(doc, e, "point0"));
       g.point2 = attr_vec3(doc, required_child(doc, e, "point2"));
@@ -122,22 +135,31 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
       if (const XmlElement* c = optional_child(doc, e, "pointdp")) {
         check_attributes(doc, c, {"value", "coefdp"});
         if (has_attr(c, "value") == has_attr(c, "coefdp"))
-          doc.fail(c, "<pointdp> needs exactly one of value (m) and coefdp (times dp)", "e.g. <pointdp coefdp=\"0.5\"/>");
-        g.point_step = has_attr(c, "value") ? attr_double(doc, c, "value") : dp * attr_double(doc, c, "coefdp");
-        if (!(g.point_step > 0)) doc.fail(c, "the point spacing must be positive", "give a positive value or coefdp");
+          doc.fail(c, "<pointdp> needs exactly one of value (m) and coefdp (times dp)",
+                   "e.g. <pointdp coefdp=\"0.5\"/>");
+        g.point_step = has_attr(c, "value") ? attr_double(doc, c, "value")
+                                            : dp * attr_double(doc, c, "coefdp");
+        if (!(g.point_step > 0))
+          doc.fail(c, "the point spacing must be positive", "give a positive value or coefdp");
       }
       g.mass_limit = default_surface_mass_limit(dim, mass_fluid);
       if (const XmlElement* c = optional_child(doc, e, "masslimit")) {
         check_attributes(doc, c, {"value", "coef"});
         if (has_attr(c, "value") == has_attr(c, "coef"))
-          doc.fail(c, "<masslimit> needs exactly one of value (kg) and coef (times the fluid particle mass)",
+          doc.fail(c,
+                   "<masslimit> needs exactly one of value (kg) and coef (times the fluid particle "
+                   "mass)",
                    "e.g. <masslimit coef=\"0.5\"/>");
-        g.mass_limit = has_attr(c, "value") ? attr_double(doc, c, "value") : mass_fluid * attr_double(doc, c, "coef");
-        if (!(g.mass_limit > 0)) doc.fail(c, "the mass limit must be positive", "0.5 in 3D and 0.4 in 2D are usual (coef)");
+        g.mass_limit = has_attr(c, "value") ? attr_double(doc, c, "value")
+                                            : mass_fluid * attr_double(doc, c, "coef");
+        if (!(g.mass_limit > 0))
+          doc.fail(c, "the mass limit must be positive",
+                   "0.5 in 3D and 0.4 in 2D are usual (coef)");
       }
       const double length = norm(g.point2 - g.point0);
       if (!(length >= g.point_step))
-        doc.fail(e, "the line from point0 to point2 is shorter than its point spacing", "move point2 or make pointdp smaller");
+        doc.fail(e, "the line from point0 to point2 is shorter than its point spacing",
+                 "move point2 or make pointdp smaller");
     }
     if (dim == 2) g.point.y = g.point0.y = g.point2.y = 0;
     out.push_back(std::move(g));
@@ -145,7 +167,8 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
   return out;
 }
 
-GaugeSet::GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings, const std::array<double, 4>& masses)
+GaugeSet::GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings,
+                   const std::array<double, 4>& masses)
     : settings_(settings), masses_(masses) {
   for (GaugeDef& d : defs) {
     Gauge g;
@@ -237,7 +260,8 @@ void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, const
       p.press = m.press;
     }
     const GaugeTiming& tm = g.def.timing;
-    if (!tm.output || t < tm.output_start || t > tm.output_end || t < g.next_output * (1 - 1e-12)) continue;
+    if (!tm.output || t < tm.output_start || t > tm.output_end || t < g.next_output * (1 - 1e-12))
+      continue;
     while (g.next_output <= t * (1 + 1e-12)) {
       if (tm.output_dt <= 0) break;
       g.next_output += tm.output_dt;
@@ -249,7 +273,8 @@ void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, const
       std::vector<double> mass(samples.size());
       for (std::size_t p = 0; p < samples.size(); ++p) mass[p] = samples[p].mass;
       const SurfacePoint sp = surface_from_masses(g.points, mass, g.def.mass_limit);
-      row += "," + number(sp.position.x) + "," + number(sp.position.y) + "," + number(sp.position.z);
+      row +=
+          "," + number(sp.position.x) + "," + number(sp.position.y) + "," + number(sp.position.z);
     }
     g.rows.push_back(std::move(row));
   }

@@ -24,8 +24,8 @@
 #include "io/particle_arrays.hpp"
 #include "sampling/free_surface.hpp"
 #include "sampling/sample_types.hpp"
-#include "solver/parallel/ranks.hpp"
 #include "solver/parallel/decomposition.hpp"
+#include "solver/parallel/ranks.hpp"
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
@@ -40,23 +40,24 @@ struct GaugeDef {
   enum class Kind { kSwl, kVelocity } kind = Kind::kVelocity;
   std::string name;
   GaugeTiming timing;
-  Vec3 point;                 ///< velocity
-  Vec3 point0, point2;        ///< swl: walked from point0 to point2
-  double point_step = 0;      ///< swl: spacing of the sample points [m]
-  double mass_limit = 0;      ///< swl: [kg]
-  int line = 0;               ///< in case.xml
+  Vec3 point;             ///< velocity
+  Vec3 point0, point2;    ///< swl: walked from point0 to point2
+  double point_step = 0;  ///< swl: spacing of the sample points [m]
+  double mass_limit = 0;  ///< swl: [kg]
+  int line = 0;           ///< in case.xml
 };
 
 /// Reads the gauges of case.xml (none when the section is absent). InputError (file, line,
 /// element) for an unknown gauge type (maxz, force and mesh are "not supported yet"), a
 /// duplicate or unsafe name, a non-positive dt, pointdp or masslimit, a line shorter than its
 /// step.
-std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp, double mass_fluid,
-                                  double time_out);
+std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp,
+                                  double mass_fluid, double time_out);
 
 class GaugeSet {
  public:
-  GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings, const std::array<double, 4>& masses);
+  GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings,
+           const std::array<double, 4>& masses);
   bool empty() const { return gauges_.empty(); }
   std::size_t size() const { return gauges_.size(); }
 

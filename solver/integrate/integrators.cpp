@@ -41,7 +41,8 @@ void symplectic_predictor(ParticleState& s, const Derivatives& d, double dt, flo
     }
     s.rho[r] = rho;
     for (int c = 0; c < 3; ++c) {
-      s.pos[3 * r + c] += half * s.vel[3 * r + c] + (shift ? static_cast<double>(shift[4 * r + c]) : 0.0);
+      s.pos[3 * r + c] +=
+          half * s.vel[3 * r + c] + (shift ? static_cast<double>(shift[4 * r + c]) : 0.0);
       s.vel[3 * r + c] += halff * d.ace[3 * r + c];
     }
   }
@@ -63,9 +64,10 @@ void symplectic_corrector(ParticleState& s, const Derivatives& d, double dt, flo
     s.rho[r] = rho;
     for (int c = 0; c < 3; ++c) {
       const float v_new = s.vel_prev[3 * r + c] + dtf * d.ace[3 * r + c];
-      s.pos[3 * r + c] = s.pos_prev[3 * r + c] +
-                         0.5 * dt * (static_cast<double>(v_new) + static_cast<double>(s.vel_prev[3 * r + c])) +
-                         (shift ? static_cast<double>(shift[4 * r + c]) : 0.0);
+      s.pos[3 * r + c] =
+          s.pos_prev[3 * r + c] +
+          0.5 * dt * (static_cast<double>(v_new) + static_cast<double>(s.vel_prev[3 * r + c])) +
+          (shift ? static_cast<double>(shift[4 * r + c]) : 0.0);
       s.vel[3 * r + c] = v_new;
     }
   }
@@ -103,13 +105,14 @@ std::vector<std::string> integrator_warnings(const Parameters& p, double cfl) {
   std::vector<std::string> out;
   if (p.step_algorithm == 1 && p.density_dt != 0 && p.verlet_steps > 10) {
     char text[640];
-    std::snprintf(text, sizeof text,
-                  "Verlet with density diffusion and VerletSteps %d (CFL %g): between Euler steps the 2 dt "
-                  "step grows the sign-alternating second solution of the diffusion's damping; on the stress "
-                  "dam break (docs/STABILITY.md) VerletSteps 40 is unstable from CFL 0.3, 1.5 times 0.2, and "
-                  "VerletSteps 10 only from 0.6, at the same cost per step: set VerletSteps 10, or use "
-                  "Symplectic (StepAlgorithm 2)",
-                  p.verlet_steps, cfl);
+    std::snprintf(
+        text, sizeof text,
+        "Verlet with density diffusion and VerletSteps %d (CFL %g): between Euler steps the 2 dt "
+        "step grows the sign-alternating second solution of the diffusion's damping; on the stress "
+        "dam break (docs/STABILITY.md) VerletSteps 40 is unstable from CFL 0.3, 1.5 times 0.2, and "
+        "VerletSteps 10 only from 0.6, at the same cost per step: set VerletSteps 10, or use "
+        "Symplectic (StepAlgorithm 2)",
+        p.verlet_steps, cfl);
     out.emplace_back(text);
   }
   return out;

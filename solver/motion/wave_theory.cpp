@@ -50,14 +50,19 @@ double integrate(F&& f, double lo, double hi, int panels) {
   double sum = 0;
   for (int p = 0; p < panels; ++p) {
     const double mid = lo + (p + 0.5) * width;
-    for (int i = 0; i < GaussRule::kPoints; ++i) sum += rule.weight[i] * f(mid + 0.5 * width * rule.node[i]);
+    for (int i = 0; i < GaussRule::kPoints; ++i)
+      sum += rule.weight[i] * f(mid + 0.5 * width * rule.node[i]);
   }
   return 0.5 * width * sum;
 }
 
 /// cosh(g s) e^(-g d) and sinh(g s) e^(-g d) for 0 <= s <= d: no overflow at large g d.
-double ch_scaled(double g, double s, double d) { return 0.5 * (std::exp(g * (s - d)) + std::exp(-g * (s + d))); }
-double sh_scaled(double g, double s, double d) { return 0.5 * (std::exp(g * (s - d)) - std::exp(-g * (s + d))); }
+double ch_scaled(double g, double s, double d) {
+  return 0.5 * (std::exp(g * (s - d)) + std::exp(-g * (s + d)));
+}
+double sh_scaled(double g, double s, double d) {
+  return 0.5 * (std::exp(g * (s - d)) - std::exp(-g * (s + d)));
+}
 
 }  // namespace
 
@@ -115,28 +120,33 @@ double madsen_second_order_amplitude(double height, double k, double depth) {
   return height * height / (32 * depth) * (bound - 2 / m1);
 }
 
-double flap_second_order_amplitude(double height, double k, double depth, double hinge_below, double g) {
+double flap_second_order_amplitude(double height, double k, double depth, double hinge_below,
+                                   double g) {
   const double d = depth, kd = k * d;
   const double omega = std::sqrt(g * k * std::tanh(kd));
   const double k2 = wave_number(2 * omega, d, g);
   const double a = height / 2;
   const double amp_u = g * a * k / omega;  // A: u1 = A cosh(ks)/cosh(kd) cos(...) at the paddle
   const double x1 = a / flap_transfer(k, d, hinge_below);  // S/2
-  const double arm = d + hinge_below;                       // hinge to still water
-  const double lo = std::max(0.0, -hinge_below);            // the flap's foot above the bottom
+  const double arm = d + hinge_below;                      // hinge to still water
+  const double lo = std::max(0.0, -hinge_below);           // the flap's foot above the bottom
   // f(s) = (s + l) / (d + l) on [lo, d], s = z + d; the integrals scaled by e^(-k2 d) (F2, P)
   // and e^(-(2k + k2) d) (Q). The integrands vary at most like e^((k + k2) s), k2 < 4k: panels
   // over which that exponent changes by under 4 keep the quadrature exact to rounding.
   const int panels = static_cast<int>(std::min(1e6, std::max(32.0, std::ceil(5 * kd / 4))));
-  const double f2 = integrate([&](double s) { return (s + hinge_below) / arm * ch_scaled(k2, s, d); }, lo, d, panels);
+  const double f2 = integrate(
+      [&](double s) { return (s + hinge_below) / arm * ch_scaled(k2, s, d); }, lo, d, panels);
   const double cosh_kd_scaled = 0.5 * (1 + std::exp(-2 * kd));  // cosh(kd) e^(-kd)
-  const double p = integrate(
-      [&](double s) {
-        const double f = (s + hinge_below) / arm;
-        return (sh_scaled(k, s, d) / arm + k * f * ch_scaled(k, s, d)) * ch_scaled(k2, s, d);
-      },
-      lo, d, panels) / cosh_kd_scaled;
-  const double q = integrate([&](double s) { return ch_scaled(2 * k, s, d) * ch_scaled(k2, s, d); }, 0, d, panels);
+  const double p =
+      integrate(
+          [&](double s) {
+            const double f = (s + hinge_below) / arm;
+            return (sh_scaled(k, s, d) / arm + k * f * ch_scaled(k, s, d)) * ch_scaled(k2, s, d);
+          },
+          lo, d, panels) /
+      cosh_kd_scaled;
+  const double q = integrate([&](double s) { return ch_scaled(2 * k, s, d) * ch_scaled(k2, s, d); },
+                             0, d, panels);
   // e^(2kd) / sinh^4(kd) = 16 e^(-2kd) / (1 - e^(-2kd))^4
   const double growth = 16 * std::exp(-2 * kd) / std::pow(-std::expm1(-2 * kd), 4);
   return (0.75 * omega * k * a * a * q * growth - 0.5 * amp_u * x1 * p) / (2 * omega * f2);
@@ -176,16 +186,20 @@ Complex int_s_cosh(Complex k, double a, double b) {
   return f(b) - f(a);
 }
 /// Of cosh(A s) cosh(B s), s cosh(A s) cosh(B s) and sinh(A s) cosh(B s).
-Complex int_cc(Complex p, Complex q, double a, double b) { return 0.5 * (int_cosh(p + q, a, b) + int_cosh(p - q, a, b)); }
+Complex int_cc(Complex p, Complex q, double a, double b) {
+  return 0.5 * (int_cosh(p + q, a, b) + int_cosh(p - q, a, b));
+}
 Complex int_scc(Complex p, Complex q, double a, double b) {
   return 0.5 * (int_s_cosh(p + q, a, b) + int_s_cosh(p - q, a, b));
 }
-Complex int_sc(Complex p, Complex q, double a, double b) { return 0.5 * (int_sinh(p + q, a, b) + int_sinh(p - q, a, b)); }
+Complex int_sc(Complex p, Complex q, double a, double b) {
+  return 0.5 * (int_sinh(p + q, a, b) + int_sinh(p - q, a, b));
+}
 
 }  // namespace
 
-HarmonicStroke flap_second_order_stroke(double height, double k, double depth, double hinge_below, double g,
-                                        int modes) {
+HarmonicStroke flap_second_order_stroke(double height, double k, double depth, double hinge_below,
+                                        double g, int modes) {
   const double d = depth;
   if (k * d > 100) return {flap_second_order_amplitude(height, k, depth, hinge_below, g), 0};
   const double omega = std::sqrt(g * k * std::tanh(k * d));
@@ -198,10 +212,16 @@ HarmonicStroke flap_second_order_stroke(double height, double k, double depth, d
   for (const double kappa : evanescent_wave_numbers(omega, d, g, modes)) kk.push_back(i * kappa);
   // f = (s + l) / (d + l) on [lo, d]: its integrals against cosh(K s), cosh(K s) cosh(B s), and
   // of f' sinh(K s) cosh(B s).
-  const auto f_cosh = [&](Complex kw) { return (int_s_cosh(kw, lo, d) + l * int_cosh(kw, lo, d)) / arm; };
-  const auto f_cc = [&](Complex kw, Complex b) { return (int_scc(kw, b, lo, d) + l * int_cc(kw, b, lo, d)) / arm; };
+  const auto f_cosh = [&](Complex kw) {
+    return (int_s_cosh(kw, lo, d) + l * int_cosh(kw, lo, d)) / arm;
+  };
+  const auto f_cc = [&](Complex kw, Complex b) {
+    return (int_scc(kw, b, lo, d) + l * int_cc(kw, b, lo, d)) / arm;
+  };
   const auto fp_sc = [&](Complex kw, Complex b) { return int_sc(kw, b, lo, d) / arm; };
-  const auto norm = [&](Complex kw) { return (std::sinh(2.0 * kw * d) + 2.0 * kw * d) / (4.0 * kw); };
+  const auto norm = [&](Complex kw) {
+    return (std::sinh(2.0 * kw * d) + 2.0 * kw * d) / (4.0 * kw);
+  };
   // The first-order stroke X1 = Re(X e^(-i w t)) = X0 sin(w t) (X = i X0) that makes amplitude a,
   // and the modes' potential amplitudes c_m: Phi = sum c_m cosh(k_m s) e^(i k_m x).
   const Complex n0 = norm(kk[0]);
@@ -219,9 +239,11 @@ HarmonicStroke flap_second_order_stroke(double height, double k, double depth, d
     const Complex kp = kk[p], cp = std::cosh(kp * d), sp = std::sinh(kp * d);
     for (std::size_t q = 0; q < kk.size(); ++q) {
       const Complex kq = kk[q], cq = std::cosh(kq * d), sq = std::sinh(kq * d);
-      const Complex forcing = i * omega * c[p] * c[q] * (kp * kq * (sp * sq - cp * cq) - 0.5 * kq * kq * cp / cq);
+      const Complex forcing =
+          i * omega * c[p] * c[q] * (kp * kq * (sp * sq - cp * cq) - 0.5 * kq * kq * cp / cq);
       const Complex kw = kp + kq;
-      const Complex amp = forcing / (g * kw * std::sinh(kw * d) - 4 * omega * omega * std::cosh(kw * d));
+      const Complex amp =
+          forcing / (g * kw * std::sinh(kw * d) - 4 * omega * omega * std::cosh(kw * d));
       bound += i * kw * amp * int_cc(kw, k2, 0, d);
     }
   }

@@ -50,7 +50,8 @@ double madsen_second_order_amplitude(double height, double k, double depth);
 /// same expression agrees with Madsen's to O((kd)^4) as kd -> 0; in deep water the bound term
 /// vanishes and X2 -> -(ka/5) X1 (the flap then moves like a piston over the wave's depth).
 /// Integrals by Gauss-Legendre quadrature on scaled exponentials: no overflow at any kd.
-double flap_second_order_amplitude(double height, double k, double depth, double hinge_below, double g);
+double flap_second_order_amplitude(double height, double k, double depth, double hinge_below,
+                                   double g);
 
 /// A second-harmonic stroke X2(t) = amplitude sin(2 theta + phase), theta the first order's.
 struct HarmonicStroke {
@@ -67,8 +68,8 @@ struct HarmonicStroke {
 /// with the progressive wave, so X2 has a phase. modes = 0 gives flap_second_order_amplitude()
 /// (phase 0); the sum converges like the modes' inverse square (200 modes: 1e-3 relative).
 /// Closed-form integrals in complex arithmetic, for kd <= 100.
-HarmonicStroke flap_second_order_stroke(double height, double k, double depth, double hinge_below, double g,
-                                        int modes = 200);
+HarmonicStroke flap_second_order_stroke(double height, double k, double depth, double hinge_below,
+                                        double g, int modes = 200);
 
 /// Amplitude of the bound second harmonic of a Stokes second-order wave's elevation:
 /// (H^2 k / 16) cosh(kd) (2 + cosh 2kd) / sinh^3(kd).

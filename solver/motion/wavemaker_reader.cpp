@@ -168,12 +168,16 @@ struct Reader {
 
   /// Under mDBC a flap's foot lets water into the bed without the no-penetration condition.
   void warn_flap_under_mdbc(const WavePaddleSpec& s) const {
-    if (s.kind != PaddleKind::kFlap || c.parameters.boundary != 2 || c.parameters.no_penetration != 0) return;
-    warnings.push_back(s.where +
-                       ": a flap under mDBC (Boundary 2) without the no-penetration condition: water in the corner "
-                       "between the turning plate and the bed gets into the bed (0.3-0.4 % of a flume's water in "
-                       "14.4 s at dp 0.015, none with it: docs/WAVES.md); add <parameter key=\"NoPenetration\" "
-                       "value=\"1\"/>");
+    if (s.kind != PaddleKind::kFlap || c.parameters.boundary != 2 ||
+        c.parameters.no_penetration != 0)
+      return;
+    warnings.push_back(
+        s.where +
+        ": a flap under mDBC (Boundary 2) without the no-penetration condition: water in the "
+        "corner "
+        "between the turning plate and the bed gets into the bed (0.3-0.4 % of a flume's water in "
+        "14.4 s at dp 0.015, none with it: docs/WAVES.md); add <parameter key=\"NoPenetration\" "
+        "value=\"1\"/>");
   }
 
   std::unique_ptr<WavePaddle> regular(const XmlElement* e, PaddleKind kind) const {
@@ -205,9 +209,10 @@ struct Reader {
                                                         : flap_transfer(k, s.depth, s.hinge_below);
     s.components.push_back({s.height / 2 / transfer, omega, phase, s.height / 2, k});
     if (s.wave_order == 2) {
-      const HarmonicStroke x2 = kind == PaddleKind::kPiston
-                                    ? HarmonicStroke{madsen_second_order_amplitude(s.height, k, s.depth), 0}
-                                    : flap_second_order_stroke(s.height, k, s.depth, s.hinge_below, ctx.g);
+      const HarmonicStroke x2 =
+          kind == PaddleKind::kPiston
+              ? HarmonicStroke{madsen_second_order_amplitude(s.height, k, s.depth), 0}
+              : flap_second_order_stroke(s.height, k, s.depth, s.hinge_below, ctx.g);
       s.components.push_back({x2.amplitude, 2 * omega, 2 * phase + x2.phase, 0, 0});
     }
     s.saves = read_saves(e, s);
@@ -217,10 +222,14 @@ struct Reader {
     warn_flap_under_mdbc(s);
     if (s.wave_order == 2 && kind == PaddleKind::kFlap) {
       warnings.push_back(s.where +
-                         ": waveorder 2 on a flap: the second-order stroke (evanescent modes included) agrees with an "
-                         "independent solution, but the SPH flap's free second harmonic at kd 0.65 did not follow it "
-                         "(0.05 of the bound one at waveorder 1 and 0.17 at waveorder 2 under DBC; 0.07 and 0.16 under "
-                         "mDBC with NoPenetration: docs/WAVES.md), so waveorder 1 left the smaller one there; measure the free second "
+                         ": waveorder 2 on a flap: the second-order stroke (evanescent modes "
+                         "included) agrees with an "
+                         "independent solution, but the SPH flap's free second harmonic at kd 0.65 "
+                         "did not follow it "
+                         "(0.05 of the bound one at waveorder 1 and 0.17 at waveorder 2 under DBC; "
+                         "0.07 and 0.16 under "
+                         "mDBC with NoPenetration: docs/WAVES.md), so waveorder 1 left the smaller "
+                         "one there; measure the free second "
                          "harmonic along your flume before relying on either order");
     }
     return std::make_unique<WavePaddle>(std::move(s));

@@ -14,9 +14,9 @@
 #include "io/hdf5_util.hpp"
 #include "io/particle_file.hpp"
 #include "solver/output/excluded_io.hpp"
-#include "solver/parallel/ranks.hpp"
 #include "solver/output/run_output.hpp"
 #include "solver/output/type_counts.hpp"
+#include "solver/parallel/ranks.hpp"
 
 namespace sph::solver {
 namespace {
@@ -34,7 +34,8 @@ std::vector<std::uint64_t> id_order(const ParticleState& s) {
   if (std::is_sorted(ids, ids + static_cast<std::ptrdiff_t>(s.owned))) return {};
   std::vector<std::uint64_t> order(s.owned);
   std::iota(order.begin(), order.end(), std::uint64_t{0});
-  std::sort(order.begin(), order.end(), [&](std::uint64_t a, std::uint64_t b) { return s.id[a] < s.id[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint64_t a, std::uint64_t b) { return s.id[a] < s.id[b]; });
   return order;
 }
 
@@ -109,7 +110,9 @@ HistoryFlags history_on_any_rank(const ParticleState& s, const IoComm& comm, std
 }
 
 /// True when `order` (from id_order) says the rows are in id order already.
-bool is_identity(const std::vector<std::uint64_t>& order) { return order.empty(); }
+bool is_identity(const std::vector<std::uint64_t>& order) {
+  return order.empty();
+}
 
 /// Rows `order` of a `Width`-per-row array.
 template <class T, int Width>
@@ -122,8 +125,8 @@ std::vector<T> gather(const std::vector<T>& v, const std::vector<std::uint64_t>&
 
 /// The rows of `v` in id order: `v` itself when they are (in_order), else a copy in `scratch`.
 template <class T, int Width>
-const T* in_id_order(const std::vector<T>& v, const std::vector<std::uint64_t>& order, bool in_order,
-                     std::vector<T>& scratch) {
+const T* in_id_order(const std::vector<T>& v, const std::vector<std::uint64_t>& order,
+                     bool in_order, std::vector<T>& scratch) {
   if (in_order) return v.data();
   scratch = gather<T, Width>(v, order);
   return scratch.data();
@@ -225,8 +228,8 @@ void read_extras(hid_t file, Checkpoint& c, h5::Rows rows, const IoComm& comm) {
 
 }  // namespace
 
-void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
-                      Checkpoint& c, std::uint64_t offset, const IoComm& comm) {
+void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base, Checkpoint& c,
+                      std::uint64_t offset, const IoComm& comm) {
   const std::string path = checkpoint_path(rundir);
   h5::silence_errors();
   std::string problem = check_state(c.state);

@@ -21,9 +21,9 @@
 #include "io/part_names.hpp"
 #include "io/particle_file.hpp"
 #include "solver/output/excluded_io.hpp"
-#include "solver/parallel/ranks.hpp"
 #include "solver/output/run_output.hpp"
 #include "solver/output/type_counts.hpp"
+#include "solver/parallel/ranks.hpp"
 
 namespace sph::solver {
 namespace {

@@ -99,9 +99,8 @@ struct Checkpoint {
 /// leave it empty). c.excluded is the same full list on every rank (checked).
 /// The state's rows are written as they are when they are in id order (its arrays are lent to
 /// the writer and back: c.state is unchanged, its halo dropped), through a copy otherwise.
-void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
-                      Checkpoint& c, std::uint64_t offset = 0,
-                      const IoComm& comm = IoComm::serial());
+void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base, Checkpoint& c,
+                      std::uint64_t offset = 0, const IoComm& comm = IoComm::serial());
 inline void write_checkpoint(const std::string& rundir, const ParticleFileHeader& base,
                              Checkpoint&& c, std::uint64_t offset = 0,
                              const IoComm& comm = IoComm::serial()) {

@@ -41,7 +41,7 @@ struct RankFigures {
 
 /// The figures of a run, written to RUNDIR/run.json atomically.
 struct RunSummary {
-  std::uint64_t particles = 0;        ///< at the start
+  std::uint64_t particles = 0;  ///< at the start
   std::uint64_t fluid_particles = 0;
   std::int64_t steps = 0;
   double sim_time = 0;
@@ -53,14 +53,16 @@ struct RunSummary {
   std::uint64_t peak_memory_bytes = 0;
   std::map<std::string, std::uint64_t> excluded;  ///< by reason name
   std::uint64_t dt_clamped = 0;
-  std::uint64_t no_penetration = 0;  ///< NoPenetration: fluid particle-steps whose velocity it changed
-  int shifting = 0;                  ///< Parameters::shifting
-  std::uint64_t shift_moved = 0;     ///< shifting: fluid particle-moves with a displacement
-  std::uint64_t shift_capped = 0;    ///< shifting: of those, the ones capped at 0.1 dp
-  std::string exit_reason;  ///< "finished", "step limit", "parts out limit"
+  std::uint64_t no_penetration =
+      0;                          ///< NoPenetration: fluid particle-steps whose velocity it changed
+  int shifting = 0;               ///< Parameters::shifting
+  std::uint64_t shift_moved = 0;  ///< shifting: fluid particle-moves with a displacement
+  std::uint64_t shift_capped = 0;  ///< shifting: of those, the ones capped at 0.1 dp
+  std::string exit_reason;         ///< "finished", "step limit", "parts out limit"
   std::string kernel, viscosity, density_diffusion, integrator;
   int rebalances = 0;
-  double halo_passes_hidden = 0;  ///< fraction of passes whose halo had arrived when interior work ended
+  double halo_passes_hidden =
+      0;  ///< fraction of passes whose halo had arrived when interior work ended
   std::vector<RankFigures> per_rank;
 };
 void write_run_json(const std::string& rundir, const RunSummary& s);

@@ -30,8 +30,8 @@ struct ZoltanCallbacks {
     *ierr = ZOLTAN_OK;
     return static_cast<Decomposition*>(data)->grid_.dim;
   }
-  static void geometry(void* data, int, int, int count, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids,
-                       int dims, double* xyz, int* ierr) {
+  static void geometry(void* data, int, int, int count, ZOLTAN_ID_PTR, ZOLTAN_ID_PTR lids, int dims,
+                       double* xyz, int* ierr) {
     const auto* d = static_cast<Decomposition*>(data);
     for (int k = 0; k < count; ++k) d->centre(d->objects_[lids[k]], xyz + dims * k);
     *ierr = ZOLTAN_OK;
@@ -63,7 +63,7 @@ Decomposition::Decomposition(MPI_Comm comm, const CellGrid& global, int block_ce
   set(zz_, "OBJ_WEIGHT_DIM", "1");
   set(zz_, "RETURN_LISTS", "NONE");  // ownership comes from the kept cuts (owner())
   set(zz_, "KEEP_CUTS", "1");
-  set(zz_, "REMAP", "0");            // part k is the k-th curve segment, rank k
+  set(zz_, "REMAP", "0");  // part k is the k-th curve segment, rank k
   set(zz_, "IMBALANCE_TOL", "1.02");
   Zoltan_Set_Num_Obj_Fn(zz_, &ZoltanCallbacks::count, this);
   Zoltan_Set_Obj_List_Fn(zz_, &ZoltanCallbacks::list, this);
@@ -99,15 +99,19 @@ void Decomposition::block_cells(std::uint64_t block, CellCoords& lo, CellCoords&
   }
 }
 
-void Decomposition::partition(std::span<const std::uint64_t> blocks, std::span<const double> weights) {
+void Decomposition::partition(std::span<const std::uint64_t> blocks,
+                              std::span<const double> weights) {
   objects_.assign(blocks.begin(), blocks.end());
   weights_.assign(weights.begin(), weights.end());
   int changes = 0, gid_entries = 0, lid_entries = 0, n_import = 0, n_export = 0;
-  ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr, export_lids = nullptr;
-  int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr, *export_parts = nullptr;
-  const int status = Zoltan_LB_Partition(zz_, &changes, &gid_entries, &lid_entries, &n_import, &import_gids,
-                                         &import_lids, &import_procs, &import_parts, &n_export, &export_gids,
-                                         &export_lids, &export_procs, &export_parts);
+  ZOLTAN_ID_PTR import_gids = nullptr, import_lids = nullptr, export_gids = nullptr,
+                export_lids = nullptr;
+  int *import_procs = nullptr, *import_parts = nullptr, *export_procs = nullptr,
+      *export_parts = nullptr;
+  const int status =
+      Zoltan_LB_Partition(zz_, &changes, &gid_entries, &lid_entries, &n_import, &import_gids,
+                          &import_lids, &import_procs, &import_parts, &n_export, &export_gids,
+                          &export_lids, &export_procs, &export_parts);
   Zoltan_LB_Free_Part(&import_gids, &import_lids, &import_procs, &import_parts);
   Zoltan_LB_Free_Part(&export_gids, &export_lids, &export_procs, &export_parts);
   // ZOLTAN_WARN: the tolerance was not met (a few heavy blocks); the cuts are still valid.

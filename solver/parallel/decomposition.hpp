@@ -50,7 +50,8 @@ class Decomposition {
   std::uint64_t block_index(const BlockCoords& b) const {
     return static_cast<std::uint64_t>(b[0]) +
            static_cast<std::uint64_t>(nb_[0]) *
-               (static_cast<std::uint64_t>(b[1]) + static_cast<std::uint64_t>(nb_[1]) * static_cast<std::uint64_t>(b[2]));
+               (static_cast<std::uint64_t>(b[1]) +
+                static_cast<std::uint64_t>(nb_[1]) * static_cast<std::uint64_t>(b[2]));
   }
   BlockCoords block_coords(std::uint64_t block) const {
     const auto nx = static_cast<std::uint64_t>(nb_[0]), ny = static_cast<std::uint64_t>(nb_[1]);

@@ -41,8 +41,8 @@ std::vector<unsigned char> exchange_all(const std::vector<std::vector<unsigned c
   for (int q = 0; q < n; ++q) {
     if (q == me || recv_count[q] == 0) continue;
     req.emplace_back();
-    MPI_Irecv(in.data() + first[q], static_cast<int>(recv_count[q] * record), MPI_BYTE, q, 11,
-              comm, &req.back());
+    MPI_Irecv(in.data() + first[q], static_cast<int>(recv_count[q] * record), MPI_BYTE, q, 11, comm,
+              &req.back());
   }
   for (int q = 0; q < n; ++q) {
     if (q == me || send_count[q] == 0) continue;
@@ -211,8 +211,12 @@ void Halo::post(const ParticleState& s, bool full) {
   bytes_sent_last_ = send_total_ * record;
 }
 
-void Halo::post_full(const ParticleState& s) { post(s, true); }
-void Halo::post_refresh(const ParticleState& s) { post(s, false); }
+void Halo::post_full(const ParticleState& s) {
+  post(s, true);
+}
+void Halo::post_refresh(const ParticleState& s) {
+  post(s, false);
+}
 
 bool Halo::arrived() {
   if (requests_.empty()) return true;
@@ -256,7 +260,8 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
   const int n = comm_size(comm), me = comm_rank(comm);
   const RecordLayout layout = RecordLayout::of(s, roles);
   ParticleState out;
-  for_each_field(s, [&](auto def, const auto&) { out.set_has(def.field, layout.holds(def.field)); });
+  for_each_field(s,
+                 [&](auto def, const auto&) { out.set_has(def.field, layout.holds(def.field)); });
   if (n == 1) {
     // One rank: each array gathered straight into id order, without the records or a second
     // copy (the least memory at output time).
@@ -297,11 +302,13 @@ ParticleState redistribute_by_id(const ParticleState& s, std::uint64_t id_end, M
     std::memcpy(&ids[k], in.data() + k * layout.bytes + id_at, sizeof(std::uint64_t));
   std::vector<std::uint32_t> order(count);
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return ids[a] < ids[b]; });
   for_each_field(out, [&](auto def, auto& v) {
     if (layout.holds(def.field)) v.resize(def.width * count);
   });
-  for (std::size_t k = 0; k < count; ++k) layout.unpack(out, k, in.data() + order[k] * layout.bytes);
+  for (std::size_t k = 0; k < count; ++k)
+    layout.unpack(out, k, in.data() + order[k] * layout.bytes);
   out.owned = out.size();
   std::uint64_t mine = out.owned, before = 0;
   MPI_Exscan(&mine, &before, 1, MPI_UINT64_T, MPI_SUM, comm);

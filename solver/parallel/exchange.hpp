@@ -80,7 +80,7 @@ class Halo {
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
   std::vector<std::vector<std::uint32_t>> send_rows_;  ///< per destination rank
-  std::vector<int> recv_count_;                         ///< per source rank
+  std::vector<int> recv_count_;                        ///< per source rank
   std::uint64_t recv_total_ = 0, send_total_ = 0, bytes_sent_last_ = 0;
   std::vector<std::uint32_t> interior_;
   std::vector<std::uint8_t> border_, near_;

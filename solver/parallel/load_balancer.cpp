@@ -9,23 +9,30 @@
 namespace sph::solver {
 
 LoadBalancer::LoadBalancer(MPI_Comm comm, double tolerance, std::int64_t interval, bool by_cost)
-    : comm_(comm), ranks_(Ranks::over(comm)), tolerance_(tolerance), interval_(interval), by_cost_(by_cost) {}
+    : comm_(comm),
+      ranks_(Ranks::over(comm)),
+      tolerance_(tolerance),
+      interval_(interval),
+      by_cost_(by_cost) {}
 
-double LoadBalancer::row_load(const ParticleState& s, const std::vector<std::uint32_t>& cost, std::size_t r) const {
+double LoadBalancer::row_load(const ParticleState& s, const std::vector<std::uint32_t>& cost,
+                              std::size_t r) const {
   // The measured cost of the last pass (at least 1), when asked for and known for this row;
   // otherwise one per particle.
   if (!by_cost_ || cost.size() != s.owned) return 1.0;
   return std::max<double>(1.0, cost[r]);
 }
 
-std::array<double, 2> LoadBalancer::max_and_sum(const ParticleState& s, const std::vector<std::uint32_t>& cost) const {
+std::array<double, 2> LoadBalancer::max_and_sum(const ParticleState& s,
+                                                const std::vector<std::uint32_t>& cost) const {
   double load = 0;
   for (std::size_t r = 0; r < s.owned; ++r) load += row_load(s, cost, r);
   // Both order-independent: the load is made of whole particles and neighbour counts.
   return {ranks_.max(load), ranks_.sum(load)};
 }
 
-std::uint64_t LoadBalancer::partition(const ParticleState& s, const std::vector<std::uint32_t>& cost,
+std::uint64_t LoadBalancer::partition(const ParticleState& s,
+                                      const std::vector<std::uint32_t>& cost,
                                       Decomposition& d) const {
   std::unordered_map<std::uint64_t, double> count;
   for (std::size_t r = 0; r < s.owned; ++r)
@@ -44,10 +51,11 @@ std::uint64_t LoadBalancer::partition(const ParticleState& s, const std::vector<
 }
 
 std::optional<Rebalance> LoadBalancer::maybe_rebalance(std::int64_t step, ParticleState& s,
-                                                       const std::vector<std::uint32_t>& cost, Decomposition& d,
-                                                       std::uint64_t* migrated) {
+                                                       const std::vector<std::uint32_t>& cost,
+                                                       Decomposition& d, std::uint64_t* migrated) {
   // The load is looked at every interval steps (two reductions), not every step.
-  if (ranks_.size() == 1 || step - last_rebalance_ < interval_ || step - last_check_ < interval_) return {};
+  if (ranks_.size() == 1 || step - last_rebalance_ < interval_ || step - last_check_ < interval_)
+    return {};
   last_check_ = step;
   const auto [max_before, sum] = max_and_sum(s, cost);
   const double mean = sum / ranks_.size();

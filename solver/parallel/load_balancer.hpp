@@ -32,19 +32,23 @@ class LoadBalancer {
 
   /// HSFC over the blocks of the owned rows of `s` (collective); returns how many of this
   /// rank's blocks changed owner. `cost`: the last pass's cost of each row (may be empty).
-  std::uint64_t partition(const ParticleState& s, const std::vector<std::uint32_t>& cost, Decomposition& d) const;
+  std::uint64_t partition(const ParticleState& s, const std::vector<std::uint32_t>& cost,
+                          Decomposition& d) const;
   /// The steps are counted from `step` (the first of a run or a restart).
   void start_at(std::int64_t step) { last_rebalance_ = last_check_ = step; }
   /// After step `step`: repartitions and migrates when due and the load is out of balance
   /// (collective); returns what it did, or nothing. `migrated` receives the rows this rank sent.
-  std::optional<Rebalance> maybe_rebalance(std::int64_t step, ParticleState& s, const std::vector<std::uint32_t>& cost,
-                                           Decomposition& d, std::uint64_t* migrated);
+  std::optional<Rebalance> maybe_rebalance(std::int64_t step, ParticleState& s,
+                                           const std::vector<std::uint32_t>& cost, Decomposition& d,
+                                           std::uint64_t* migrated);
   bool by_cost() const { return by_cost_; }
 
  private:
   /// A row's weight: its measured cost (at least 1) when asked for and known, else 1.
-  double row_load(const ParticleState& s, const std::vector<std::uint32_t>& cost, std::size_t r) const;
-  std::array<double, 2> max_and_sum(const ParticleState& s, const std::vector<std::uint32_t>& cost) const;
+  double row_load(const ParticleState& s, const std::vector<std::uint32_t>& cost,
+                  std::size_t r) const;
+  std::array<double, 2> max_and_sum(const ParticleState& s,
+                                    const std::vector<std::uint32_t>& cost) const;
 
   MPI_Comm comm_;
   Ranks ranks_;

@@ -9,13 +9,21 @@ namespace {
 template <class T>
 MPI_Datatype mpi_type();
 template <>
-MPI_Datatype mpi_type<int>() { return MPI_INT; }
+MPI_Datatype mpi_type<int>() {
+  return MPI_INT;
+}
 template <>
-MPI_Datatype mpi_type<float>() { return MPI_FLOAT; }
+MPI_Datatype mpi_type<float>() {
+  return MPI_FLOAT;
+}
 template <>
-MPI_Datatype mpi_type<double>() { return MPI_DOUBLE; }
+MPI_Datatype mpi_type<double>() {
+  return MPI_DOUBLE;
+}
 template <>
-MPI_Datatype mpi_type<std::uint64_t>() { return MPI_UINT64_T; }
+MPI_Datatype mpi_type<std::uint64_t>() {
+  return MPI_UINT64_T;
+}
 
 }  // namespace
 
@@ -25,19 +33,25 @@ Ranks::Ranks(bool parallel, MPI_Comm comm) : parallel_(parallel), comm_(comm) {
   MPI_Comm_size(comm_, &size_);
 }
 
-Ranks Ranks::over(MPI_Comm comm) { return Ranks(true, comm); }
-Ranks Ranks::of(const IoComm& io) { return Ranks(io.parallel, io.comm); }
+Ranks Ranks::over(MPI_Comm comm) {
+  return Ranks(true, comm);
+}
+Ranks Ranks::of(const IoComm& io) {
+  return Ranks(io.parallel, io.comm);
+}
 
 template <class T>
 void Ranks::max(std::span<T> v) const {
   if (size_ > 1 && !v.empty())
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), mpi_type<T>(), MPI_MAX, comm_);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), mpi_type<T>(), MPI_MAX,
+                  comm_);
 }
 
 template <class T>
 void Ranks::sum(std::span<T> v) const {
   if (size_ > 1 && !v.empty())
-    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), mpi_type<T>(), MPI_SUM, comm_);
+    MPI_Allreduce(MPI_IN_PLACE, v.data(), static_cast<int>(v.size()), mpi_type<T>(), MPI_SUM,
+                  comm_);
 }
 
 template void Ranks::max<int>(std::span<int>) const;
@@ -55,7 +69,8 @@ std::uint64_t Ranks::exclusive_sum(std::uint64_t v) const {
   return rank_ == 0 ? 0 : before;  // MPI_Exscan leaves rank 0's result undefined
 }
 
-std::vector<unsigned char> Ranks::gather_bytes(std::span<const unsigned char> mine, bool everyone) const {
+std::vector<unsigned char> Ranks::gather_bytes(std::span<const unsigned char> mine,
+                                               bool everyone) const {
   if (size_ == 1) return {mine.begin(), mine.end()};
   const int bytes = static_cast<int>(mine.size());
   std::vector<int> counts(size_), at(size_, 0);
@@ -71,9 +86,11 @@ std::vector<unsigned char> Ranks::gather_bytes(std::span<const unsigned char> mi
     }
   std::vector<unsigned char> all(static_cast<std::size_t>(total));
   if (everyone)
-    MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, comm_);
+    MPI_Allgatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE,
+                   comm_);
   else
-    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, 0, comm_);
+    MPI_Gatherv(mine.data(), bytes, MPI_BYTE, all.data(), counts.data(), at.data(), MPI_BYTE, 0,
+                comm_);
   return all;
 }
 
@@ -95,7 +112,9 @@ void start_mpi(int* argc, char*** argv) {
   MPI_Init_thread(argc, argv, MPI_THREAD_FUNNELED, &provided);
 }
 
-void finish_mpi() { MPI_Finalize(); }
+void finish_mpi() {
+  MPI_Finalize();
+}
 
 void abort_all_ranks(int code) {
   MPI_Abort(MPI_COMM_WORLD, code);

@@ -2,7 +2,8 @@
 // Density diffusion evaluators. Fixed interface: `static constexpr const char* name`,
 // `static constexpr bool kActive`, a constructor from PhysicsConstants, and the branch-free
 // term of drho_a/dt from neighbour b:
-//   float term(float drho_ba, float dz, float f_r2, float inv_r2_eta2, float volume_b, float pair) const;
+//   float term(float drho_ba, float dz, float f_r2, float inv_r2_eta2, float volume_b, float pair)
+//   const;
 // with drho_ba = rho_b - rho_a, dz = z_a - z_b, f_r2 = f r^2 = r_ab . grad_a W_ab (< 0),
 // volume_b = m_b / rho_b and `pair` = 1 where the variant acts on this pair, else 0.
 
@@ -28,7 +29,8 @@ struct MolteniDiffusion {
   static constexpr bool kFull = false;
   float k;  ///< 2 delta h cs0
   explicit MolteniDiffusion(const PhysicsConstants& c) : k(2 * c.ddt_value * c.h * c.cs0) {}
-  float term(float drho_ba, float, float f_r2, float inv_r2_eta2, float volume_b, float pair) const {
+  float term(float drho_ba, float, float f_r2, float inv_r2_eta2, float volume_b,
+             float pair) const {
     return pair * k * drho_ba * (-f_r2) * inv_r2_eta2 * volume_b;
   }
 };
@@ -51,7 +53,8 @@ struct FourtakasDiffusion {
         gz_over_b(c.rho0 * -c.gravity[2] / c.b),
         c1(1 / c.gamma),
         c2(0.5f * (1 / c.gamma) * (1 / c.gamma - 1)) {}
-  float term(float drho_ba, float dz, float f_r2, float inv_r2_eta2, float volume_b, float pair) const {
+  float term(float drho_ba, float dz, float f_r2, float inv_r2_eta2, float volume_b,
+             float pair) const {
     const float x = gz_over_b * dz;
     const float rho_h = rho0 * x * (c1 + c2 * x);
     return pair * k * (drho_ba - rho_h) * (-f_r2) * inv_r2_eta2 * volume_b;

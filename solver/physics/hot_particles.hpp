@@ -22,8 +22,8 @@ struct alignas(32) NeighbourRecord {
   enum Field : int { kVx, kVy, kVz, kRho, kPress, kInvRho, kBound, kShiftBlock, kFields };
   float vx, vy, vz;
   float rho, press;
-  float inv_rho;      ///< 1 / rho: the loop multiplies instead of dividing
-  float bound;        ///< 1 boundary, 0 fluid (the mass and 1 - bound follow from it)
+  float inv_rho;  ///< 1 / rho: the loop multiplies instead of dividing
+  float bound;    ///< 1 boundary, 0 fluid (the mass and 1 - bound follow from it)
   /// Shifting only (else 0): 1 where the particle stops the shift of a fluid particle in its
   /// support (any boundary particle with Shifting 1, a fixed one with Shifting 2, none with
   /// Shifting 3).
@@ -34,7 +34,7 @@ static_assert(sizeof(NeighbourRecord) == NeighbourRecord::kFields * sizeof(float
 /// The arrays live in a ScratchArena: fill() and fill_tau() take them from the arena's open
 /// scope, and they are valid until that scope ends.
 struct HotParticles {
-  std::span<float> x, y, z;     ///< position - origin (the first pass reads these alone)
+  std::span<float> x, y, z;  ///< position - origin (the first pass reads these alone)
   std::span<NeighbourRecord> rec;
   /// SPS viscosity only: tau / rho per component (xx xy xz yy yz zz), from ParticleState::tau.
   std::span<float> tau[6];
@@ -48,7 +48,8 @@ struct HotParticles {
   }
 
   /// Copies the tau of the same n rows (fill_tau after fill, with the same row_of).
-  void fill_tau(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, ScratchArena& scratch) {
+  void fill_tau(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of,
+                ScratchArena& scratch) {
     const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
     for (auto& v : tau) v = scratch.take<float>(n);
     const std::int64_t count = static_cast<std::int64_t>(n);
@@ -62,14 +63,16 @@ struct HotParticles {
 
   /// Sets the records' shift_block for the same n rows (after fill, with the same row_of) for
   /// `mode` (Parameters::shifting, 1 to 3).
-  void fill_shift(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, int mode) {
+  void fill_shift(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of,
+                  int mode) {
     const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
     const std::int64_t count = static_cast<std::int64_t>(n);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < count; ++i) {
       const std::size_t k = static_cast<std::size_t>(i);
       const auto t = static_cast<ParticleType>(s.type[gather ? gather[k] : k]);
-      const bool blocks = (mode == 1 && t != ParticleType::kFluid) || (mode == 2 && t == ParticleType::kFixed);
+      const bool blocks =
+          (mode == 1 && t != ParticleType::kFluid) || (mode == 2 && t == ParticleType::kFixed);
       rec[k].shift_block = blocks ? 1.0f : 0.0f;
     }
   }
@@ -77,8 +80,8 @@ struct HotParticles {
   /// Copies n rows of the state, hot row k from state row row_of[k] (row k when row_of is
   /// empty); `pressure(rho)` gives P.
   template <class Eos>
-  void fill(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of, const Vec3& origin,
-            const Eos& eos, ScratchArena& scratch) {
+  void fill(const ParticleState& s, std::size_t n, std::span<const std::uint32_t> row_of,
+            const Vec3& origin, const Eos& eos, ScratchArena& scratch) {
     const std::uint32_t* gather = row_of.empty() ? nullptr : row_of.data();
     for (auto* v : {&x, &y, &z}) *v = scratch.take<float>(n);
     rec = scratch.take<NeighbourRecord>(n);
@@ -90,14 +93,15 @@ struct HotParticles {
       x[k] = static_cast<float>(s.pos[3 * r] - origin.x);
       y[k] = static_cast<float>(s.pos[3 * r + 1] - origin.y);
       z[k] = static_cast<float>(s.pos[3 * r + 2] - origin.z);
-      rec[k] = NeighbourRecord{s.vel[3 * r],
-                               s.vel[3 * r + 1],
-                               s.vel[3 * r + 2],
-                               s.rho[r],
-                               eos.pressure(s.rho[r]),
-                               1.0f / s.rho[r],
-                               s.type[r] == static_cast<std::uint8_t>(ParticleType::kFluid) ? 0.0f : 1.0f,
-                               0.0f};
+      rec[k] = NeighbourRecord{
+          s.vel[3 * r],
+          s.vel[3 * r + 1],
+          s.vel[3 * r + 2],
+          s.rho[r],
+          eos.pressure(s.rho[r]),
+          1.0f / s.rho[r],
+          s.type[r] == static_cast<std::uint8_t>(ParticleType::kFluid) ? 0.0f : 1.0f,
+          0.0f};
     }
   }
 };

@@ -1,7 +1,7 @@
 #pragma once
 // The one interaction loop: for every owned particle, sums over its neighbours in the cells
-// of h within two cells of its own, 5^dim of them (gather form: each particle writes only itself, no atomics) the
-// continuity equation, density diffusion, pressure gradient and viscosity of weakly
+// of h within two cells of its own, 5^dim of them (gather form: each particle writes only itself,
+// no atomics) the continuity equation, density diffusion, pressure gradient and viscosity of weakly
 // compressible SPH with dynamic boundaries, the DualSPHysics formulation:
 //   drho_a/dt = sum_b m_b v_ab . grad_a W_ab  +  D_a                                  (continuity)
 //   dv_a/dt   = -sum_b m_b (P_a + P_b) / (rho_a rho_b) grad_a W_ab + viscosity + g     (momentum)
@@ -63,7 +63,8 @@ struct PassRows {
 /// Sized with kSlack spare entries: the vector paths store whole vectors past the count.
 struct NeighbourBuffer {
   static constexpr std::size_t kSlack = 16;
-  static constexpr int kFields = NeighbourRecord::kFields;  ///< one array per field, in the record's order
+  static constexpr int kFields =
+      NeighbourRecord::kFields;  ///< one array per field, in the record's order
   std::vector<std::uint32_t> index;
   std::vector<float> dx, dy, dz, r2;
   std::vector<float> field[kFields];
@@ -83,8 +84,8 @@ struct NeighbourBuffer {
 /// order. With AVX2, eight records at a time: two 16-byte loads each and an 8 x 8 transpose
 /// in registers (16 shuffles), in place of a gather per field and neighbour. The last block
 /// reads the records of `pad` (any valid row) for the entries past k, which no one reads.
-inline void stage_records(const NeighbourRecord* __restrict rec, NeighbourBuffer& buf, std::size_t k,
-                          std::uint32_t pad) {
+inline void stage_records(const NeighbourRecord* __restrict rec, NeighbourBuffer& buf,
+                          std::size_t k, std::uint32_t pad) {
   std::uint32_t* __restrict nb = buf.index.data();
 #if defined(__AVX2__)
   static_assert(NeighbourBuffer::kFields == 8 && NeighbourBuffer::kSlack >= 8);
@@ -95,8 +96,9 @@ inline void stage_records(const NeighbourRecord* __restrict rec, NeighbourBuffer
   for (std::size_t j = 0; j < k; j += 8) {
     // Records q and q + 4 share a register: lanes 0-3 from the one, 4-7 from the other.
     const auto row = [&](int q, int half) {
-      return _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_load_ps(base + 8 * std::size_t{nb[j + q]} + half)),
-                                  _mm_load_ps(base + 8 * std::size_t{nb[j + q + 4]} + half), 1);
+      return _mm256_insertf128_ps(
+          _mm256_castps128_ps256(_mm_load_ps(base + 8 * std::size_t{nb[j + q]} + half)),
+          _mm_load_ps(base + 8 * std::size_t{nb[j + q + 4]} + half), 1);
     };
     for (int half = 0; half < 8; half += 4) {
       const __m256 a0 = row(0, half), a1 = row(1, half), a2 = row(2, half), a3 = row(3, half);
@@ -234,7 +236,8 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const Viscosity viscosity(c);
   const Diffusion diffusion(c);
   const std::uint32_t* __restrict targets = rows.targets.empty() ? nullptr : rows.targets.data();
-  const std::uint32_t* __restrict row_of = rows.row_of_sorted.empty() ? nullptr : rows.row_of_sorted.data();
+  const std::uint32_t* __restrict row_of =
+      rows.row_of_sorted.empty() ? nullptr : rows.row_of_sorted.data();
   const std::int64_t n = static_cast<std::int64_t>(targets ? rows.targets.size() : cells.size());
   const float support2 = kernel.support() * kernel.support();
   const float eta2 = c.eta2;
@@ -272,7 +275,8 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       const float vxa = self.vx, vya = self.vy, vza = self.vz;
       const float rho_a = self.rho, press_a = self.press, inv_rho_a = self.inv_rho;
       float ax = 0, ay = 0, az = 0, drho = 0;
-      // SPS: the particle's own tau / rho, and its velocity gradient sums (see LaminarSpsViscosity).
+      // SPS: the particle's own tau / rho, and its velocity gradient sums (see
+      // LaminarSpsViscosity).
       float ta0 = 0, ta1 = 0, ta2 = 0, ta3 = 0, ta4 = 0, ta5 = 0;
       float g0 = 0, g1 = 0, g2 = 0, g3 = 0, g4 = 0, g5 = 0;
       if constexpr (Viscosity::kSps) {
@@ -323,10 +327,12 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           const float r2 = br2[j];
           // Boundary neighbours drop out (f = 0), so the mass is the fluid's.
           const float f = kernel.grad_factor(std::sqrt(r2)) * (1.0f - bound[j]);
-          const float dot = (vxa - vx[j]) * dx + (Dim == 3 ? (vya - vy[j]) * dy : 0.0f) + (vza - vz[j]) * dz;
+          const float dot =
+              (vxa - vx[j]) * dx + (Dim == 3 ? (vya - vy[j]) * dy : 0.0f) + (vza - vz[j]) * dz;
           float d = mass_fluid * f * dot;
           if constexpr (Diffusion::kActive && Diffusion::kFull) {
-            d += diffusion.term(rho[j] - rho_a, dz, f * r2, 1.0f / (r2 + eta2), mass_fluid * inv_rho[j], 1.0f);
+            d += diffusion.term(rho[j] - rho_a, dz, f * r2, 1.0f / (r2 + eta2),
+                                mass_fluid * inv_rho[j], 1.0f);
           }
           drho += d;
         }
@@ -346,7 +352,8 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         const float dvy = Dim == 3 ? vya - vy[j] : 0.0f;
         const float dot = dvx * dx + dvy * dy + dvz * dz;
         const float bound_b = bound[j];
-        const float m = bound_b != 0.0f ? mass_bound : mass_fluid, rho_b = rho[j], inv_rho_b = inv_rho[j];
+        const float m = bound_b != 0.0f ? mass_bound : mass_fluid, rho_b = rho[j],
+                    inv_rho_b = inv_rho[j];
         const float r2_eta2 = r2 + eta2;
         const float inv_r2_eta2 = 1.0f / r2_eta2;
         float d = m * f * dot;

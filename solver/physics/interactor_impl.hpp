@@ -19,19 +19,27 @@ template <int Dim, class Kernel, class Viscosity, class Diffusion, bool Shift>
 class InteractorImpl final : public Interactor {
  public:
   InteractorImpl(const PhysicsConstants& c, double h, const TaitEos& eos, int shift_mode)
-      : c_(c), kernel_(h), gamma7_(eos.gamma_is_7()), eos7_(TaitEos{eos.rho0, eos.b, 7.0}), eos_any_(eos),
+      : c_(c),
+        kernel_(h),
+        gamma7_(eos.gamma_is_7()),
+        eos7_(TaitEos{eos.rho0, eos.b, 7.0}),
+        eos_any_(eos),
         shift_mode_(shift_mode) {
     kernel_name = Kernel::name;
     viscosity_name = Viscosity::name;
     diffusion_name = Diffusion::name;
   }
   using Interactor::compute;
-  void load(const ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted) override {
+  void load(const ParticleState& s, const CellList& cells,
+            std::span<const std::uint32_t> row_of_sorted) override {
     // Pressure once per particle and pass, outside the pair loop. The origin is the global
     // grid's on every rank, so a particle's float coordinates are the same everywhere.
     const Vec3 origin = cells.grid().origin;
     if constexpr (Viscosity::kSps) {
-      if (!s.has(Field::tau)) throw Error("Interactor::load: SPS viscosity needs the particles' tau (ParticleState::has(Field::tau))");
+      if (!s.has(Field::tau))
+        throw Error(
+            "Interactor::load: SPS viscosity needs the particles' tau "
+            "(ParticleState::has(Field::tau))");
     }
     release();
     loaded_.emplace(*scratch_);
@@ -43,13 +51,18 @@ class InteractorImpl final : public Interactor {
     if constexpr (Viscosity::kSps) hot_.fill_tau(s, cells.size(), row_of_sorted, *scratch_);
     if constexpr (Shift) hot_.fill_shift(s, cells.size(), row_of_sorted, shift_mode_);
   }
-  void compute(const CellList& cells, const PassRows& rows, Derivatives& out, InteractionCount* count) override {
+  void compute(const CellList& cells, const PassRows& rows, Derivatives& out,
+               InteractionCount* count) override {
     if (!loaded_ || hot_.x.size() != cells.size())
-      throw Error("Interactor::compute: the loaded particles are not those of this cell list (load() it first)");
+      throw Error(
+          "Interactor::compute: the loaded particles are not those of this cell list (load() it "
+          "first)");
     if (Viscosity::kSps && out.tau.size() < 6 * out.drho.size())
-      throw Error("Interactor::compute: SPS viscosity needs Derivatives::with_tau before begin_pass()");
+      throw Error(
+          "Interactor::compute: SPS viscosity needs Derivatives::with_tau before begin_pass()");
     if (Shift && out.shift.size() < 4 * out.drho.size())
-      throw Error("Interactor::compute: shifting needs Derivatives::with_shift before begin_pass()");
+      throw Error(
+          "Interactor::compute: shifting needs Derivatives::with_shift before begin_pass()");
     interact<Dim, Kernel, Viscosity, Diffusion, Shift>(hot_, cells, rows, kernel_, c_, out, count);
   }
   void release() override {
@@ -57,7 +70,8 @@ class InteractorImpl final : public Interactor {
     loaded_.reset();
   }
   void share_scratch(ScratchArena& scratch) override {
-    if (loaded_) throw Error("Interactor::share_scratch: the loop's arrays are loaded (release() them first)");
+    if (loaded_)
+      throw Error("Interactor::share_scratch: the loop's arrays are loaded (release() them first)");
     scratch_ = &scratch;
   }
   const PhysicsConstants& constants() const override { return c_; }
@@ -66,7 +80,7 @@ class InteractorImpl final : public Interactor {
   PhysicsConstants c_;
   Kernel kernel_;
   bool gamma7_;
-  TaitEvaluator<float, true> eos7_;     ///< gamma = 7: multiplications only
+  TaitEvaluator<float, true> eos7_;      ///< gamma = 7: multiplications only
   TaitEvaluator<float, false> eos_any_;  ///< any other gamma
   int shift_mode_;                       ///< Parameters::shifting (with Shift)
   ScratchArena own_scratch_;
@@ -76,28 +90,42 @@ class InteractorImpl final : public Interactor {
 };
 
 template <bool Shift, int Dim, class Kernel, class Viscosity>
-std::unique_ptr<Interactor> with_diffusion(int ddt, const PhysicsConstants& pc, double h, const TaitEos& eos, int shift) {
+std::unique_ptr<Interactor> with_diffusion(int ddt, const PhysicsConstants& pc, double h,
+                                           const TaitEos& eos, int shift) {
   switch (ddt) {
-    case 0: return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, NoDiffusion, Shift>>(pc, h, eos, shift);
-    case 1: return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, MolteniDiffusion, Shift>>(pc, h, eos, shift);
+    case 0:
+      return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, NoDiffusion, Shift>>(
+          pc, h, eos, shift);
+    case 1:
+      return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, MolteniDiffusion, Shift>>(
+          pc, h, eos, shift);
     case 2:
-      return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<false>, Shift>>(pc, h, eos, shift);
+      return std::make_unique<
+          InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<false>, Shift>>(pc, h, eos,
+                                                                                    shift);
     default:
-      return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<true>, Shift>>(pc, h, eos, shift);
+      return std::make_unique<
+          InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<true>, Shift>>(pc, h, eos,
+                                                                                   shift);
   }
 }
 
 template <bool Shift, int Dim, class Kernel>
-std::unique_ptr<Interactor> with_viscosity(const CaseDef& c, const PhysicsConstants& pc, double h, const TaitEos& eos) {
+std::unique_ptr<Interactor> with_viscosity(const CaseDef& c, const PhysicsConstants& pc, double h,
+                                           const TaitEos& eos) {
   const int ddt = c.parameters.density_dt, sh = c.parameters.shifting;
-  if (c.parameters.visco_treatment == 1) return with_diffusion<Shift, Dim, Kernel, ArtificialViscosity>(ddt, pc, h, eos, sh);
-  if (c.parameters.visco_treatment == 2) return with_diffusion<Shift, Dim, Kernel, LaminarSpsViscosity>(ddt, pc, h, eos, sh);
+  if (c.parameters.visco_treatment == 1)
+    return with_diffusion<Shift, Dim, Kernel, ArtificialViscosity>(ddt, pc, h, eos, sh);
+  if (c.parameters.visco_treatment == 2)
+    return with_diffusion<Shift, Dim, Kernel, LaminarSpsViscosity>(ddt, pc, h, eos, sh);
   return with_diffusion<Shift, Dim, Kernel, LaminarViscosity>(ddt, pc, h, eos, sh);
 }
 
 template <bool Shift, int Dim>
-std::unique_ptr<Interactor> with_kernel(const CaseDef& c, const PhysicsConstants& pc, double h, const TaitEos& eos) {
-  if (c.parameters.kernel == 1) return with_viscosity<Shift, Dim, CubicSplineKernel<Dim, float>>(c, pc, h, eos);
+std::unique_ptr<Interactor> with_kernel(const CaseDef& c, const PhysicsConstants& pc, double h,
+                                        const TaitEos& eos) {
+  if (c.parameters.kernel == 1)
+    return with_viscosity<Shift, Dim, CubicSplineKernel<Dim, float>>(c, pc, h, eos);
   return with_viscosity<Shift, Dim, WendlandKernel<Dim, float>>(c, pc, h, eos);
 }
 

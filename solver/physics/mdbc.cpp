@@ -32,8 +32,8 @@ struct GhostBuffer {
 /// The boundary velocity of SlipMode 2 (no-slip: v_w - u) or 3 (free slip: v_w + u - 2 (u.n) n)
 /// with u = v_g - v_w, from the sums sum V W v at the ghost node; v_w where the node has no
 /// fluid (sum_w not positive, or `dry`).
-void slip_velocity(int mode, double sum_w, const double sv[3], bool dry, const float* wall, const float* normal,
-                   float out[3]) {
+void slip_velocity(int mode, double sum_w, const double sv[3], bool dry, const float* wall,
+                   const float* normal, float out[3]) {
   const double vw[3] = {wall ? wall[0] : 0.0f, wall ? wall[1] : 0.0f, wall ? wall[2] : 0.0f};
   if (dry || !(sum_w > 0)) {
     for (int c = 0; c < 3; ++c) out[c] = static_cast<float>(vw[c]);
@@ -59,9 +59,9 @@ struct GhostSums {
   static constexpr int N = Dim + 1;
   double a[N][N] = {};
   double b[N] = {};
-  double sum_w = 0;  // sum V W
-  double sum_mw = 0; // sum m W
-  double sv[3] = {}; // sum V W v (SlipMode 2 and 3)
+  double sum_w = 0;   // sum V W
+  double sum_mw = 0;  // sum m W
+  double sv[3] = {};  // sum V W v (SlipMode 2 and 3)
 
   /// One fluid particle at separation d = x_g - x_j (d[1] ignored in 2D), with W, F and its
   /// volume and mass.
@@ -92,8 +92,8 @@ struct GhostSums {
   /// The fluid particle at x_j with density rho_j, when it lies within the support of the
   /// ghost node at xg.
   template <class Kernel>
-  void add_if_within(const Kernel& kernel, double support2, const double xg[3], const double* xj, float rho_j,
-                     double mass) {
+  void add_if_within(const Kernel& kernel, double support2, const double xg[3], const double* xj,
+                     float rho_j, double mass) {
     const double d[3] = {xg[0] - xj[0], Dim == 3 ? xg[1] - xj[1] : 0.0, xg[2] - xj[2]};
     const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
     if (!(r2 < support2)) return;
@@ -154,8 +154,10 @@ struct GhostSums {
     if (std::abs(det) >= s.determinant_limit) {
       *how = 0;
       // grad rho = -u[1..]; rho_b = rho_g + grad rho . (x_b - x_g)
-      if constexpr (Dim == 3) return u[0] - (u[1] * back[0] + u[2] * back[1] + u[3] * back[2]);
-      else return u[0] - (u[1] * back[0] + u[2] * back[2]);
+      if constexpr (Dim == 3)
+        return u[0] - (u[1] * back[0] + u[2] * back[1] + u[3] * back[2]);
+      else
+        return u[0] - (u[1] * back[0] + u[2] * back[2]);
     }
     *how = 1;
     return sum_mw / sum_w;
@@ -164,7 +166,8 @@ struct GhostSums {
 
 template <int Dim>
 template <bool Velocity, class Kernel>
-void GhostSums<Dim>::add_kept(const Kernel& kernel, const GhostBuffer& buf, std::size_t k, double mass) {
+void GhostSums<Dim>::add_kept(const Kernel& kernel, const GhostBuffer& buf, std::size_t k,
+                              double mass) {
   const double* __restrict bx = buf.dx.data();
   const double* __restrict by = buf.dy.data();
   const double* __restrict bz = buf.dz.data();
@@ -228,11 +231,13 @@ void GhostSums<Dim>::add_kept(const Kernel& kernel, const GhostBuffer& buf, std:
 }
 
 template <int Dim, class Kernel>
-double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const double* xb, const double* xg,
-                          std::span<const double> xj, std::span<const float> rhoj, float current, int* how) {
+double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const double* xb,
+                          const double* xg, std::span<const double> xj, std::span<const float> rhoj,
+                          float current, int* how) {
   GhostSums<Dim> g;
   const double support2 = kernel.support() * kernel.support();
-  for (std::size_t j = 0; j < rhoj.size(); ++j) g.add_if_within(kernel, support2, xg, &xj[3 * j], rhoj[j], s.mass_fluid);
+  for (std::size_t j = 0; j < rhoj.size(); ++j)
+    g.add_if_within(kernel, support2, xg, &xj[3 * j], rhoj[j], s.mass_fluid);
   const double back[3] = {xb[0] - xg[0], xb[1] - xg[1], xb[2] - xg[2]};
   return g.density(s, back, current, how);
 }
@@ -241,7 +246,8 @@ double density_from_lists(const MdbcSettings& s, const Kernel& kernel, const dou
 /// [0, k) of `cells`, k = 0 .. size, in scratch from `scratch`. A neighbour range [lo, hi)
 /// holds none when count[hi] == count[lo].
 const std::uint32_t* count_before(const ParticleState& st, const CellList& cells,
-                                  std::span<const std::uint32_t> row_of_sorted, bool fluid, ScratchArena& scratch) {
+                                  std::span<const std::uint32_t> row_of_sorted, bool fluid,
+                                  ScratchArena& scratch) {
   const std::size_t ns = cells.size();
   std::uint32_t* const count = scratch.take<std::uint32_t>(ns + 1).data();
   const std::uint32_t* row = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
@@ -256,9 +262,10 @@ const std::uint32_t* count_before(const ParticleState& st, const CellList& cells
 }
 
 template <int Dim, class Kernel, bool Slip>
-MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                  std::span<const std::uint32_t> targets, const MdbcSettings& s, ScratchArena& scratch,
-                  std::span<const float> wall_vel) {
+MdbcCount correct(ParticleState& st, const CellList& cells,
+                  std::span<const std::uint32_t> row_of_sorted,
+                  std::span<const std::uint32_t> targets, const MdbcSettings& s,
+                  ScratchArena& scratch, std::span<const float> wall_vel) {
   const Kernel kernel(s.h);
   // fluid_before[k]: fluid particles among sorted positions [0, k). A neighbour range with no
   // fluid (a wall's own rows, the air) is skipped without being read: the result is the same.
@@ -290,35 +297,36 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
       GhostSums<Dim> g;
       // The fluid candidates within the support, in (cell, id) order, then their sums.
       std::size_t within = 0;
-      cells.for_each_neighbour_range(cells.grid().coords(xg[0], xg[1], xg[2]), [&](std::uint32_t lo, std::uint32_t hi) {
-        if (fluid_before[hi] == fluid_before[lo]) return;
-        buf.reserve(within + (hi - lo), Slip);
-        double* __restrict ox = buf.dx.data();
-        double* __restrict oy = buf.dy.data();
-        double* __restrict oz = buf.dz.data();
-        double* __restrict or2 = buf.r2.data();
-        float* __restrict orho = buf.rho.data();
-        float* __restrict ovx = buf.vx.data();
-        float* __restrict ovy = buf.vy.data();
-        float* __restrict ovz = buf.vz.data();
-        for (std::uint32_t q = lo; q < hi; ++q) {
-          const std::uint32_t j = row_of ? row_of[q] : q;
-          const double* xj = pos + 3 * j;
-          const double d[3] = {xg[0] - xj[0], Dim == 3 ? xg[1] - xj[1] : 0.0, xg[2] - xj[2]};
-          const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-          ox[within] = d[0];
-          oy[within] = d[1];
-          oz[within] = d[2];
-          or2[within] = r2;
-          orho[within] = rho[j];
-          if constexpr (Slip) {
-            ovx[within] = vel[3 * j];
-            ovy[within] = vel[3 * j + 1];
-            ovz[within] = vel[3 * j + 2];
-          }
-          within += (type[j] == fluid) & (r2 < support2) ? 1 : 0;
-        }
-      });
+      cells.for_each_neighbour_range(
+          cells.grid().coords(xg[0], xg[1], xg[2]), [&](std::uint32_t lo, std::uint32_t hi) {
+            if (fluid_before[hi] == fluid_before[lo]) return;
+            buf.reserve(within + (hi - lo), Slip);
+            double* __restrict ox = buf.dx.data();
+            double* __restrict oy = buf.dy.data();
+            double* __restrict oz = buf.dz.data();
+            double* __restrict or2 = buf.r2.data();
+            float* __restrict orho = buf.rho.data();
+            float* __restrict ovx = buf.vx.data();
+            float* __restrict ovy = buf.vy.data();
+            float* __restrict ovz = buf.vz.data();
+            for (std::uint32_t q = lo; q < hi; ++q) {
+              const std::uint32_t j = row_of ? row_of[q] : q;
+              const double* xj = pos + 3 * j;
+              const double d[3] = {xg[0] - xj[0], Dim == 3 ? xg[1] - xj[1] : 0.0, xg[2] - xj[2]};
+              const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+              ox[within] = d[0];
+              oy[within] = d[1];
+              oz[within] = d[2];
+              or2[within] = r2;
+              orho[within] = rho[j];
+              if constexpr (Slip) {
+                ovx[within] = vel[3 * j];
+                ovy[within] = vel[3 * j + 1];
+                ovz[within] = vel[3 * j + 2];
+              }
+              within += (type[j] == fluid) & (r2 < support2) ? 1 : 0;
+            }
+          });
       g.template add_kept<Slip>(kernel, buf, within, s.mass_fluid);
       const double back[3] = {-double(nb[0]), -double(nb[1]), -double(nb[2])};
       int how = 0;
@@ -326,7 +334,9 @@ MdbcCount correct(ParticleState& st, const CellList& cells, std::span<const std:
       st.rho[r] = static_cast<float>(value);
       // The velocity is written after every candidate's was read: a boundary row is never a
       // fluid candidate, so no other target reads it in this pass.
-      if constexpr (Slip) slip_velocity(s.slip_mode, g.sum_w, g.sv, how >= 2, wall ? wall + 3 * r : nullptr, nb, vel + 3 * r);
+      if constexpr (Slip)
+        slip_velocity(s.slip_mode, g.sum_w, g.sv, how >= 2, wall ? wall + 3 * r : nullptr, nb,
+                      vel + 3 * r);
       first += how == 0;
       zeroth += how == 1;
       dry += how == 2;
@@ -346,9 +356,10 @@ struct Wall {
 };
 
 template <class Kernel>
-std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                             std::span<const std::uint32_t> targets, const MdbcSettings& s, bool verlet,
-                             ScratchArena& scratch) {
+std::uint64_t no_penetration(ParticleState& st, const CellList& cells,
+                             std::span<const std::uint32_t> row_of_sorted,
+                             std::span<const std::uint32_t> targets, const MdbcSettings& s,
+                             bool verlet, ScratchArena& scratch) {
   const Kernel kernel(s.h);
   const ScratchArena::Scope scope(scratch);
   const std::uint32_t* row_of = row_of_sorted.empty() ? nullptr : row_of_sorted.data();
@@ -375,7 +386,9 @@ std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span
     // the first's: two passes over the same ranges, each in (cell, id) order.
     for (int round = 0; round < 2; ++round) {
       Wall& w = round == 0 ? first : second;
-      cells.for_each_neighbour_range(cells.grid().coords(xi[0], xi[1], xi[2]), [&](std::uint32_t lo, std::uint32_t hi) {
+      cells.for_each_neighbour_range(cells.grid().coords(xi[0], xi[1], xi[2]), [&](std::uint32_t lo,
+                                                                                   std::uint32_t
+                                                                                       hi) {
         if (walls_before[hi] == walls_before[lo]) return;
         for (std::uint32_t q = lo; q < hi; ++q) {
           const std::uint32_t b = row_of ? row_of[q] : q;
@@ -388,7 +401,9 @@ std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span
           if (!(r2 < support2) || (w.found && !(r2 < w.r2))) continue;
           const double len = std::sqrt(len2);
           const double u[3] = {nb[0] / len, nb[1] / len, nb[2] / len};
-          if (round == 1 && u[0] * first.n[0] + u[1] * first.n[1] + u[2] * first.n[2] > 0.7071067811865476) continue;
+          if (round == 1 &&
+              u[0] * first.n[0] + u[1] * first.n[1] + u[2] * first.n[2] > 0.7071067811865476)
+            continue;
           w.found = true;
           w.row = b;
           w.r2 = r2;
@@ -406,7 +421,8 @@ std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span
                           (xi[2] - pos[3 * b + 2]) * w->n[2] - w->half;
       if (!(dist < band)) continue;
       float* vi = vel + 3 * i;
-      const double vn = (double(vi[0]) - vel[3 * b]) * w->n[0] + (double(vi[1]) - vel[3 * b + 1]) * w->n[1] +
+      const double vn = (double(vi[0]) - vel[3 * b]) * w->n[0] +
+                        (double(vi[1]) - vel[3 * b + 1]) * w->n[1] +
                         (double(vi[2]) - vel[3 * b + 2]) * w->n[2];
       if (!(vn < 0)) continue;
       const double f = std::min(1.0, 1.0 - dist / band);
@@ -424,46 +440,63 @@ std::uint64_t no_penetration(ParticleState& st, const CellList& cells, std::span
 
 }  // namespace
 
-std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                                  std::span<const std::uint32_t> targets, const MdbcSettings& settings, bool verlet,
+std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells,
+                                  std::span<const std::uint32_t> row_of_sorted,
+                                  std::span<const std::uint32_t> targets,
+                                  const MdbcSettings& settings, bool verlet,
                                   ScratchArena& scratch) {
   if (!s.has(Field::normal) || s.normal.size() < s.pos.size())
     throw Error("the no-penetration condition needs the normal of every row the cell list holds (" +
                 std::to_string(s.pos.size() / 3) + " rows, " + std::to_string(s.normal.size() / 3) +
                 " normals): the halo must carry them (Halo::carry)");
   if (settings.dim == 2)
-    return settings.cubic ? no_penetration<CubicSplineKernel<2, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch)
-                          : no_penetration<WendlandKernel<2, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch);
-  return settings.cubic ? no_penetration<CubicSplineKernel<3, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch)
-                        : no_penetration<WendlandKernel<3, double>>(s, cells, row_of_sorted, targets, settings, verlet, scratch);
+    return settings.cubic ? no_penetration<CubicSplineKernel<2, double>>(
+                                s, cells, row_of_sorted, targets, settings, verlet, scratch)
+                          : no_penetration<WendlandKernel<2, double>>(
+                                s, cells, row_of_sorted, targets, settings, verlet, scratch);
+  return settings.cubic ? no_penetration<CubicSplineKernel<3, double>>(
+                              s, cells, row_of_sorted, targets, settings, verlet, scratch)
+                        : no_penetration<WendlandKernel<3, double>>(
+                              s, cells, row_of_sorted, targets, settings, verlet, scratch);
 }
 
-double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg, std::span<const double> xj,
-                    std::span<const float> rhoj, float current, int* how) {
+double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg,
+                    std::span<const double> xj, std::span<const float> rhoj, float current,
+                    int* how) {
   if (s.dim == 2)
-    return s.cubic ? density_from_lists<2>(s, CubicSplineKernel<2, double>(s.h), xb, xg, xj, rhoj, current, how)
-                   : density_from_lists<2>(s, WendlandKernel<2, double>(s.h), xb, xg, xj, rhoj, current, how);
-  return s.cubic ? density_from_lists<3>(s, CubicSplineKernel<3, double>(s.h), xb, xg, xj, rhoj, current, how)
-                 : density_from_lists<3>(s, WendlandKernel<3, double>(s.h), xb, xg, xj, rhoj, current, how);
+    return s.cubic ? density_from_lists<2>(s, CubicSplineKernel<2, double>(s.h), xb, xg, xj, rhoj,
+                                           current, how)
+                   : density_from_lists<2>(s, WendlandKernel<2, double>(s.h), xb, xg, xj, rhoj,
+                                           current, how);
+  return s.cubic ? density_from_lists<3>(s, CubicSplineKernel<3, double>(s.h), xb, xg, xj, rhoj,
+                                         current, how)
+                 : density_from_lists<3>(s, WendlandKernel<3, double>(s.h), xb, xg, xj, rhoj,
+                                         current, how);
 }
 
 namespace {
 
 template <bool Slip>
-MdbcCount correct_with(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                       std::span<const std::uint32_t> targets, const MdbcSettings& set, ScratchArena& scratch,
-                       std::span<const float> wall_vel) {
+MdbcCount correct_with(ParticleState& s, const CellList& cells,
+                       std::span<const std::uint32_t> row_of_sorted,
+                       std::span<const std::uint32_t> targets, const MdbcSettings& set,
+                       ScratchArena& scratch, std::span<const float> wall_vel) {
   if (set.dim == 2)
-    return set.cubic ? correct<2, CubicSplineKernel<2, double>, Slip>(s, cells, row_of_sorted, targets, set, scratch, wall_vel)
-                     : correct<2, WendlandKernel<2, double>, Slip>(s, cells, row_of_sorted, targets, set, scratch, wall_vel);
-  return set.cubic ? correct<3, CubicSplineKernel<3, double>, Slip>(s, cells, row_of_sorted, targets, set, scratch, wall_vel)
-                   : correct<3, WendlandKernel<3, double>, Slip>(s, cells, row_of_sorted, targets, set, scratch, wall_vel);
+    return set.cubic ? correct<2, CubicSplineKernel<2, double>, Slip>(
+                           s, cells, row_of_sorted, targets, set, scratch, wall_vel)
+                     : correct<2, WendlandKernel<2, double>, Slip>(s, cells, row_of_sorted, targets,
+                                                                   set, scratch, wall_vel);
+  return set.cubic ? correct<3, CubicSplineKernel<3, double>, Slip>(s, cells, row_of_sorted,
+                                                                    targets, set, scratch, wall_vel)
+                   : correct<3, WendlandKernel<3, double>, Slip>(s, cells, row_of_sorted, targets,
+                                                                 set, scratch, wall_vel);
 }
 
 }  // namespace
 
-void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal, const float* wall_vel,
-                   std::span<const double> xj, std::span<const float> rhoj, std::span<const float> vj, float out[3]) {
+void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal,
+                   const float* wall_vel, std::span<const double> xj, std::span<const float> rhoj,
+                   std::span<const float> vj, float out[3]) {
   if (s.slip_mode == 1) {
     for (int c = 0; c < 3; ++c) out[c] = wall_vel ? wall_vel[c] : 0.0f;
     return;
@@ -473,7 +506,8 @@ void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal,
     const double support = kernel.support();
     double sum_w = 0, sv[3] = {0, 0, 0};
     for (std::size_t j = 0; j < rhoj.size(); ++j) {
-      const double d[3] = {xg[0] - xj[3 * j], s.dim == 3 ? xg[1] - xj[3 * j + 1] : 0.0, xg[2] - xj[3 * j + 2]};
+      const double d[3] = {xg[0] - xj[3 * j], s.dim == 3 ? xg[1] - xj[3 * j + 1] : 0.0,
+                           xg[2] - xj[3 * j + 2]};
       const double r = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       if (!(r < support)) continue;
       const double vw = s.mass_fluid / rhoj[j] * kernel.w(r);
@@ -483,22 +517,28 @@ void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal,
     slip_velocity(s.slip_mode, sum_w, sv, sum_w < s.threshold, wall_vel, normal, out);
   };
   if (s.dim == 2) {
-    if (s.cubic) sums(CubicSplineKernel<2, double>(s.h));
-    else sums(WendlandKernel<2, double>(s.h));
+    if (s.cubic)
+      sums(CubicSplineKernel<2, double>(s.h));
+    else
+      sums(WendlandKernel<2, double>(s.h));
   } else {
-    if (s.cubic) sums(CubicSplineKernel<3, double>(s.h));
-    else sums(WendlandKernel<3, double>(s.h));
+    if (s.cubic)
+      sums(CubicSplineKernel<3, double>(s.h));
+    else
+      sums(WendlandKernel<3, double>(s.h));
   }
 }
 
-MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                       std::span<const std::uint32_t> targets, const MdbcSettings& settings, ScratchArena& scratch,
-                       std::span<const float> wall_vel) {
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells,
+                       std::span<const std::uint32_t> row_of_sorted,
+                       std::span<const std::uint32_t> targets, const MdbcSettings& settings,
+                       ScratchArena& scratch, std::span<const float> wall_vel) {
   if (!s.has(Field::normal) || s.normal.size() < 3 * s.owned) return {};
   if (settings.slip_mode != 1) {
     if (s.vel.size() < s.pos.size())
-      throw Error("mDBC slip mode " + std::to_string(settings.slip_mode) + " needs every row's velocity (" +
-                  std::to_string(s.pos.size() / 3) + " rows, " + std::to_string(s.vel.size() / 3) + " velocities)");
+      throw Error("mDBC slip mode " + std::to_string(settings.slip_mode) +
+                  " needs every row's velocity (" + std::to_string(s.pos.size() / 3) + " rows, " +
+                  std::to_string(s.vel.size() / 3) + " velocities)");
     if (!wall_vel.empty() && wall_vel.size() < 3 * s.owned)
       throw Error("mDBC: " + std::to_string(wall_vel.size() / 3) + " wall velocities for " +
                   std::to_string(s.owned) + " owned rows");
@@ -511,15 +551,20 @@ std::vector<std::string> mdbc_warnings(int boundary, int slip_mode, int visco_tr
   std::vector<std::string> out;
   if (boundary == 2 && slip_mode == 2 && visco_treatment == 1)
     out.emplace_back(
-        "SlipMode 2 (no-slip) with artificial viscosity (ViscoTreatment 1): the mirrored wall velocity then acts "
-        "through the artificial viscosity and the continuity term; on SPHERIC Test 2 at dp 0.02 it let 0.44 % of "
-        "the water out through the walls and raised the impact pressure from 1.7 to 3.5 times the experiment's "
-        "(docs/VALIDATION.md). The no-slip wall is validated with laminar viscosity (ViscoTreatment 2, Stokes's "
+        "SlipMode 2 (no-slip) with artificial viscosity (ViscoTreatment 1): the mirrored wall "
+        "velocity then acts "
+        "through the artificial viscosity and the continuity term; on SPHERIC Test 2 at dp 0.02 it "
+        "let 0.44 % of "
+        "the water out through the walls and raised the impact pressure from 1.7 to 3.5 times the "
+        "experiment's "
+        "(docs/VALIDATION.md). The no-slip wall is validated with laminar viscosity "
+        "(ViscoTreatment 2, Stokes's "
         "first problem): use that, or SlipMode 1 for violent flows with artificial viscosity");
   return out;
 }
 
-MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells,
+                       std::span<const std::uint32_t> row_of_sorted,
                        std::span<const std::uint32_t> targets, const MdbcSettings& settings,
                        std::span<const float> wall_vel) {
   ScratchArena scratch;

@@ -31,9 +31,9 @@
 // general-purpose smoothed particle hydrodynamics (SPH): application to tank sloshing, dam
 // break and fish pass problems", Comp. Part. Mech. 9 (2022) 1-15.
 //
-// Determinism: each corrected particle writes only its own density (and velocity), and its sums run over its
-// neighbour ranges in (cell, id) order in double precision, so the result is the same for any
-// number of threads and, with a complete halo around the ghost node, of ranks.
+// Determinism: each corrected particle writes only its own density (and velocity), and its sums run
+// over its neighbour ranges in (cell, id) order in double precision, so the result is the same for
+// any number of threads and, with a complete halo around the ghost node, of ranks.
 
 #include <cstdint>
 #include <span>
@@ -48,14 +48,14 @@ namespace sph::solver {
 
 struct MdbcSettings {
   int dim = 3;
-  bool cubic = false;        ///< kernel: cubic spline, else Wendland
+  bool cubic = false;  ///< kernel: cubic spline, else Wendland
   double h = 0;
   double rho0 = 1000;
   double mass_fluid = 0;
-  double threshold = 0;      ///< MdbcThreshold: least sum V W at the ghost node
+  double threshold = 0;  ///< MdbcThreshold: least sum V W at the ghost node
   double determinant_limit = 1e-3;
-  double dp = 0;             ///< particle spacing (the no-penetration band is dp / 4)
-  int slip_mode = 1;         ///< SlipMode: 1 the wall's velocity, 2 no-slip, 3 free slip
+  double dp = 0;      ///< particle spacing (the no-penetration band is dp / 4)
+  int slip_mode = 1;  ///< SlipMode: 1 the wall's velocity, 2 no-slip, 3 free slip
 };
 
 /// How the corrected particles of one call went.
@@ -71,14 +71,16 @@ struct MdbcCount {
 /// branch (0 first order, 1 zeroth order, 2 dry, 3 kept). `current` is returned when kept.
 /// For the tests and for mdbc_correct, which calls it with each particle's candidates.
 double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg,
-                    std::span<const double> xj, std::span<const float> rhoj, float current, int* how);
+                    std::span<const double> xj, std::span<const float> rhoj, float current,
+                    int* how);
 
 /// The velocity of a boundary particle in SlipMode 2 or 3 (settings.slip_mode; 1 returns the
 /// wall's) whose ghost node is `xg` and normal `normal`, the wall moving at `wall_vel`, from the
 /// fluid particles given (positions 3 per particle, densities, velocities 3 per particle): the
 /// direct sums, for the tests.
-void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal, const float* wall_vel,
-                   std::span<const double> xj, std::span<const float> rhoj, std::span<const float> vj, float out[3]);
+void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal,
+                   const float* wall_vel, std::span<const double> xj, std::span<const float> rhoj,
+                   std::span<const float> vj, float out[3]);
 
 /// Corrects the density of the boundary rows with a non-zero normal among `targets` (sorted
 /// positions of `cells`; empty: every position) from the fluid rows of `s` in `cells`, and in
@@ -87,11 +89,13 @@ void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal,
 /// the same). Each target must be an owned row; the state's rows must hold every particle
 /// within 2h of its ghost node. Scratch (4 bytes per sorted position: fluid counts, to skip
 /// neighbour ranges without fluid) from `scratch`.
-MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                       std::span<const std::uint32_t> targets, const MdbcSettings& settings, ScratchArena& scratch,
-                       std::span<const float> wall_vel = {});
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells,
+                       std::span<const std::uint32_t> row_of_sorted,
+                       std::span<const std::uint32_t> targets, const MdbcSettings& settings,
+                       ScratchArena& scratch, std::span<const float> wall_vel = {});
 /// Same, with scratch of its own.
-MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
+MdbcCount mdbc_correct(ParticleState& s, const CellList& cells,
+                       std::span<const std::uint32_t> row_of_sorted,
                        std::span<const std::uint32_t> targets, const MdbcSettings& settings,
                        std::span<const float> wall_vel = {});
 
@@ -109,9 +113,10 @@ MdbcCount mdbc_correct(ParticleState& s, const CellList& cells, std::span<const 
 /// and normals (rows of `s` in `cells`), so the result is the same for any thread count and,
 /// with the halo's normals, any rank count; rows without a normal (a halo that does not carry
 /// them) are an Error. Returns the number of particles changed.
-std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells, std::span<const std::uint32_t> row_of_sorted,
-                                  std::span<const std::uint32_t> targets, const MdbcSettings& settings, bool verlet,
-                                  ScratchArena& scratch);
+std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells,
+                                  std::span<const std::uint32_t> row_of_sorted,
+                                  std::span<const std::uint32_t> targets,
+                                  const MdbcSettings& settings, bool verlet, ScratchArena& scratch);
 
 /// Lines for run.log about the slip mode with the case's viscosity model (empty: none): the
 /// no-slip wall with artificial viscosity, which docs/VALIDATION.md found to let water out

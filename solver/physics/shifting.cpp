@@ -5,7 +5,8 @@
 
 namespace sph::solver {
 
-ShiftCount shifting_displacement(const ParticleState& s, Derivatives& d, double dt, const ShiftSettings& k) {
+ShiftCount shifting_displacement(const ParticleState& s, Derivatives& d, double dt,
+                                 const ShiftSettings& k) {
   const std::int64_t n = static_cast<std::int64_t>(s.owned);
   const double surface_span = k.dim - k.tfs;  // > 0: the case reader holds TFS below dim
   std::uint64_t moved = 0, capped = 0;
@@ -15,8 +16,10 @@ ShiftCount shifting_displacement(const ParticleState& s, Derivatives& d, double 
     float* sh = d.shift.data() + 4 * r;
     const double div = sh[3];
     double scale = 0;
-    if (static_cast<ParticleType>(s.type[r]) == ParticleType::kFluid && div != Derivatives::kShiftBlocked) {
-      const double vx = s.vel[3 * r], vy = k.dim == 3 ? s.vel[3 * r + 1] : 0.0, vz = s.vel[3 * r + 2];
+    if (static_cast<ParticleType>(s.type[r]) == ParticleType::kFluid &&
+        div != Derivatives::kShiftBlocked) {
+      const double vx = s.vel[3 * r], vy = k.dim == 3 ? s.vel[3 * r + 1] : 0.0,
+                   vz = s.vel[3 * r + 2];
       scale = k.coef * k.h * std::sqrt(vx * vx + vy * vy + vz * vz) * dt;
       if (k.tfs > 0) scale = div < k.tfs ? 0.0 : scale * (div - k.tfs) / surface_span;
     }

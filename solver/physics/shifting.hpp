@@ -21,10 +21,10 @@ namespace sph::solver {
 
 struct ShiftSettings {
   int dim = 3;
-  double coef = -2;           ///< A (ShiftCoef)
-  double tfs = 0;             ///< free-surface threshold on div r (ShiftTFS; 0: none)
+  double coef = -2;  ///< A (ShiftCoef)
+  double tfs = 0;    ///< free-surface threshold on div r (ShiftTFS; 0: none)
   double h = 0;
-  double max_distance = 0;    ///< 0.1 dp
+  double max_distance = 0;  ///< 0.1 dp
 };
 
 /// How many rows one call moved, and how many of them it capped at max_distance.
@@ -35,6 +35,7 @@ struct ShiftCount {
 /// Turns the shifting sums the last pass left in d.shift (Derivatives::shift) into each owned
 /// fluid row's displacement over dt (x y z in the row's first three entries; the fourth, div r,
 /// is kept), from the row's present velocity. Boundary rows get zero.
-ShiftCount shifting_displacement(const ParticleState& s, Derivatives& d, double dt, const ShiftSettings& k);
+ShiftCount shifting_displacement(const ParticleState& s, Derivatives& d, double dt,
+                                 const ShiftSettings& k);
 
 }  // namespace sph::solver

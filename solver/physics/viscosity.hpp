@@ -15,13 +15,16 @@ namespace sph::solver {
 /// Artificial viscosity (Monaghan 1992), as in DualSPHysics:
 ///   Pi_ab = -alpha cs0 mu_ab / rho_ab  when v_ab . r_ab < 0 (else 0),
 ///   mu_ab = h v_ab.r_ab / (r^2 + eta^2),  rho_ab = (rho_a + rho_b) / 2,
-///   dv_a/dt += -m_b Pi_ab grad_a W_ab  (grad_a W_ab = f r_ab);  alpha x ViscoBoundFactor against boundaries.
+///   dv_a/dt += -m_b Pi_ab grad_a W_ab  (grad_a W_ab = f r_ab);  alpha x ViscoBoundFactor against
+///   boundaries.
 struct ArtificialViscosity {
   static constexpr const char* name = "artificial";
   static constexpr bool kSps = false;
   float alpha, alpha_bound_extra, h_cs0;
   explicit ArtificialViscosity(const PhysicsConstants& c)
-      : alpha(c.visco), alpha_bound_extra(c.visco * (c.visco_bound_factor - 1)), h_cs0(c.h * c.cs0) {}
+      : alpha(c.visco),
+        alpha_bound_extra(c.visco * (c.visco_bound_factor - 1)),
+        h_cs0(c.h * c.cs0) {}
   float grad_term(float mass_b, float f, float dot_vr, float inv_r2_eta2, float rho_a, float rho_b,
                   float bound_b) const {
     const float a = alpha + alpha_bound_extra * bound_b;
@@ -33,7 +36,8 @@ struct ArtificialViscosity {
 };
 
 /// Laminar viscosity (Lo & Shao 2002), as in DualSPHysics:
-///   dv_a/dt += m_b 4 nu (r_ab . grad_a W_ab) / ((rho_a + rho_b)(r^2 + eta^2)) v_ab,  r_ab . grad W = f r^2.
+///   dv_a/dt += m_b 4 nu (r_ab . grad_a W_ab) / ((rho_a + rho_b)(r^2 + eta^2)) v_ab,  r_ab . grad W
+///   = f r^2.
 struct LaminarViscosity {
   static constexpr const char* name = "laminar";
   static constexpr bool kSps = false;
@@ -62,7 +66,8 @@ struct LaminarSpsViscosity : LaminarViscosity {
   static constexpr const char* name = "laminar+sps";
   static constexpr bool kSps = true;
   float smag, blin;
-  explicit LaminarSpsViscosity(const PhysicsConstants& c) : LaminarViscosity(c), smag(c.sps_smag), blin(c.sps_blin) {}
+  explicit LaminarSpsViscosity(const PhysicsConstants& c)
+      : LaminarViscosity(c), smag(c.sps_smag), blin(c.sps_blin) {}
   /// tau / rho (xx xy xz yy yz zz) from the velocity gradient sums g (xx, yy, zz: d v_i / d x_i;
   /// xy, xz, yz: d v_i / d x_j + d v_j / d x_i, that is 2 S_ij) of a particle of density rho.
   void stress(const float g[6], float rho, float tau[6]) const {

@@ -6,8 +6,9 @@
 
 namespace sph::solver {
 
-void exclude_particles(ParticleState& s, std::vector<std::uint32_t>& cost, const ExclusionRule& rule, double time,
-                       std::int64_t step, std::vector<ExcludedParticle>& out) {
+void exclude_particles(ParticleState& s, std::vector<std::uint32_t>& cost,
+                       const ExclusionRule& rule, double time, std::int64_t step,
+                       std::vector<ExcludedParticle>& out) {
   constexpr auto kFluid = static_cast<std::uint8_t>(ParticleType::kFluid);
   const std::uint64_t n = s.owned;
   std::vector<std::uint8_t> keep(s.size(), 1);
@@ -20,11 +21,12 @@ void exclude_particles(ParticleState& s, std::vector<std::uint32_t>& cost, const
     const float* v = &s.vel[3 * r];
     const float rho = s.rho[r];
     ExclusionReason why{};
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) || !std::isfinite(v[0]) ||
-        !std::isfinite(v[1]) || !std::isfinite(v[2]) || !std::isfinite(rho)) {
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) ||
+        !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]) ||
+        !std::isfinite(rho)) {
       why = ExclusionReason::kNotFinite;
-    } else if (p[0] < domain[0].x || p[0] > domain[1].x || p[1] < domain[0].y || p[1] > domain[1].y ||
-               p[2] < domain[0].z || p[2] > domain[1].z) {
+    } else if (p[0] < domain[0].x || p[0] > domain[1].x || p[1] < domain[0].y ||
+               p[1] > domain[1].y || p[2] < domain[0].z || p[2] > domain[1].z) {
       why = ExclusionReason::kOutOfDomain;
     } else if (rho < rmin) {
       why = ExclusionReason::kDensityLow;
@@ -60,7 +62,8 @@ void exclude_particles(ParticleState& s, std::vector<std::uint32_t>& cost, const
   }
 }
 
-void share_exclusions(const Ranks& ranks, std::vector<ExcludedParticle>& list, std::size_t first_new) {
+void share_exclusions(const Ranks& ranks, std::vector<ExcludedParticle>& list,
+                      std::size_t first_new) {
   // Every rank keeps the whole list; a step's exclusions are ordered by id, so the list is the
   // same for any number of ranks.
   if (ranks.size() > 1) {

@@ -23,10 +23,12 @@ struct ExclusionRule {
 /// Takes out of `s` the owned fluid rows `rule` excludes, appending them to `out` in row order
 /// with `time`, `step` and the reason; `cost`, when it holds one value per owned row (the load
 /// balancer's measured cost), keeps its values with their rows.
-void exclude_particles(ParticleState& s, std::vector<std::uint32_t>& cost, const ExclusionRule& rule, double time,
-                       std::int64_t step, std::vector<ExcludedParticle>& out);
+void exclude_particles(ParticleState& s, std::vector<std::uint32_t>& cost,
+                       const ExclusionRule& rule, double time, std::int64_t step,
+                       std::vector<ExcludedParticle>& out);
 
 /// Collective: the entries of `list` from `first_new` on become every rank's, sorted by id.
-void share_exclusions(const Ranks& ranks, std::vector<ExcludedParticle>& list, std::size_t first_new);
+void share_exclusions(const Ranks& ranks, std::vector<ExcludedParticle>& list,
+                      std::size_t first_new);
 
 }  // namespace sph::solver

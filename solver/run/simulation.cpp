@@ -25,7 +25,6 @@
 namespace sph::solver {
 namespace {
 
-
 std::string format(const char* fmt, auto... args) {
   char buf[512];
   std::snprintf(buf, sizeof buf, fmt, args...);
@@ -58,7 +57,8 @@ Simulation::Simulation(const RunOptions& options)
     : options_(options),
       comm_((ensure_mpi(), options.comm)),
       peers_(Ranks::over(comm_)),
-      balancer_(comm_, options.balance_tolerance, options.balance_interval, options.balance_by_cost) {
+      balancer_(comm_, options.balance_tolerance, options.balance_interval,
+                options.balance_by_cost) {
   rank_ = peers_.rank();
   ranks_ = peers_.size();
   figures_.rank = rank_;
@@ -76,7 +76,9 @@ Simulation::Simulation(const RunOptions& options)
 
 Simulation::~Simulation() = default;
 
-std::string Simulation::case_path() const { return (std::filesystem::path(options_.rundir) / "case.xml").string(); }
+std::string Simulation::case_path() const {
+  return (std::filesystem::path(options_.rundir) / "case.xml").string();
+}
 std::string Simulation::initial_path() const {
   return (std::filesystem::path(options_.rundir) / "initial.h5").string();
 }
@@ -96,7 +98,9 @@ void Simulation::load_case() {
   namespace fs = std::filesystem;
   const std::string case_path = this->case_path(), initial_path = this->initial_path();
   if (!fs::exists(case_path)) {
-    throw IoError(case_path, "no case.xml in the run directory; make it with gencase CASE_Def.xml " + options_.rundir);
+    throw IoError(
+        case_path,
+        "no case.xml in the run directory; make it with gencase CASE_Def.xml " + options_.rundir);
   }
   case_ = read_case_file(case_path);
   header_ = read_particle_header(initial_path, peers_.io());
@@ -106,7 +110,8 @@ void Simulation::load_case() {
   FluidExtent extent{true, 0, 0};
   constants_ = resolve_constants(case_, extent);
   if (std::abs(constants_.h - header_.h) > 1e-12 * header_.h || constants_.dim != header_.dim) {
-    throw IoError(initial_path, "does not match case.xml (h or dimension differ); run gencase again");
+    throw IoError(initial_path,
+                  "does not match case.xml (h or dimension differ); run gencase again");
   }
   const SimulationDomain& d = case_.domain;
   std::array<Vec3, 2>& domain = exclusion_rule_.domain;
@@ -114,7 +119,9 @@ void Simulation::load_case() {
   exclusion_rule_.rho_max = case_.parameters.rhop_out_max;
   for (int a = 0; a < 3; ++a) {
     if (d.posmin[a].relative || d.posmax[a].relative) {
-      throw IoError(case_path, "the simulation domain is not resolved (it still says \"default\"): this case.xml was not written by gencase");
+      throw IoError(case_path,
+                    "the simulation domain is not resolved (it still says \"default\"): this "
+                    "case.xml was not written by gencase");
     }
     domain[0][a] = d.posmin[a].absolute;
     domain[1][a] = d.posmax[a].absolute;
@@ -132,8 +139,9 @@ void Simulation::load_case() {
   dt_rule_.h = constants_.h;
   dt_rule_.cs0 = pc.cs0;
   dt_rule_.dt_fixed = case_.parameters.dt_fixed;
-  dt_rule_.dt_min = case_.parameters.dt_min > 0 ? case_.parameters.dt_min
-                                                : case_.parameters.coef_dt_min * constants_.h / pc.cs0;
+  dt_rule_.dt_min = case_.parameters.dt_min > 0
+                        ? case_.parameters.dt_min
+                        : case_.parameters.coef_dt_min * constants_.h / pc.cs0;
   grid_ = interaction_grid(case_, constants_);
 }
 
@@ -162,7 +170,8 @@ void Simulation::load_particles() {
     if (algorithm == 2 && state_.pos_prev.size() != 3 * state_.owned) state_.pos_prev = state_.pos;
     if (algorithm != 2) state_.pos_prev.clear();
   } else {
-    state_ = state_from_arrays(read_particle_rows(initial_path(), even_slab(header_.total(), rank_, ranks_), io));
+    state_ = state_from_arrays(
+        read_particle_rows(initial_path(), even_slab(header_.total(), rank_, ranks_), io));
   }
 }
 
@@ -175,14 +184,17 @@ double Simulation::set_up_mdbc() {
     lacking = peers_.max(lacking);
     if (lacking)
       throw IoError(options_.restart ? options_.rundir + "/checkpoint.h5" : initial_path(),
-                    "the case asks for mDBC (parameter Boundary 2) but the file holds no normal dataset for its "
-                    "particles: run gencase again on the case (it writes the normals), and restart only from a "
+                    "the case asks for mDBC (parameter Boundary 2) but the file holds no normal "
+                    "dataset for its "
+                    "particles: run gencase again on the case (it writes the normals), and restart "
+                    "only from a "
                     "checkpoint of an mDBC run");
     state_.set_has(Field::normal, true);
     state_.normal.resize(3 * state_.owned);
     for (std::size_t r = 0; r < state_.owned; ++r) {
       const float* n = state_.normal.data() + 3 * r;
-      normal_max = std::max(normal_max, std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]));
+      normal_max = std::max(
+          normal_max, std::sqrt(double(n[0]) * n[0] + double(n[1]) * n[1] + double(n[2]) * n[2]));
     }
     normal_max = peers_.max(normal_max);
     mdbc_settings_.dim = constants_.dim;
@@ -211,7 +223,8 @@ void Simulation::set_up_trace() {
     lacking = peers_.max(lacking);
     if (lacking)
       throw IoError(options_.rundir + "/checkpoint.h5",
-                    "BREAKWATER_TRACE_FIELD=1 but the checkpoint holds no trace dataset: it was written by a run "
+                    "BREAKWATER_TRACE_FIELD=1 but the checkpoint holds no trace dataset: it was "
+                    "written by a run "
                     "without the variable; restart without it, or run from the start");
     check_trace(state_, "read from the checkpoint");
   } else {
@@ -223,7 +236,9 @@ void Simulation::set_up_trace() {
 void Simulation::set_up_decomposition(double normal_max) {
   // Blocks of whole cells at least 2h wide, so that one block layer is a complete halo; with
   // mDBC wide enough to hold the support of the furthest ghost node too (2h + |normal|).
-  const int block_cells = std::max(grid_.span, static_cast<int>(std::ceil((2.0 * constants_.h + normal_max) / grid_.cell_size - 1e-9)));
+  const int block_cells = std::max(
+      grid_.span,
+      static_cast<int>(std::ceil((2.0 * constants_.h + normal_max) / grid_.cell_size - 1e-9)));
   decomposition_ = std::make_unique<Decomposition>(comm_, grid_, block_cells);
   halo_ = std::make_unique<Halo>(comm_);
   halo_->carry(Field::normal, no_penetration_);
@@ -253,8 +268,10 @@ void Simulation::set_up_pass_state() {
     state_.tau.assign(6 * state_.owned, 0.0f);
   } else if (sps && (!state_.has(Field::tau) || state_.tau.size() != 6 * state_.owned)) {
     throw IoError(options_.rundir + "/checkpoint.h5",
-                  "the case uses ViscoTreatment 2 (laminar + SPS) but the checkpoint holds no sps_tau dataset for its "
-                  "particles (written by a run with another viscosity?): restart from a checkpoint of this case, or "
+                  "the case uses ViscoTreatment 2 (laminar + SPS) but the checkpoint holds no "
+                  "sps_tau dataset for its "
+                  "particles (written by a run with another viscosity?): restart from a checkpoint "
+                  "of this case, or "
                   "run from the start without --restart");
   } else if (!sps) {
     state_.set_has(Field::tau, false);
@@ -284,11 +301,13 @@ void Simulation::set_up_motion_and_gauges() {
     if (rank_ == 0 && !options_.restart) motion_.write_wavemaker_files(options_.rundir);
   }
 
-  std::vector<GaugeDef> gauges = read_gauges(case_path, constants_.dim, constants_.dp, constants_.massfluid, time_out_);
+  std::vector<GaugeDef> gauges =
+      read_gauges(case_path, constants_.dim, constants_.dp, constants_.massfluid, time_out_);
   if (!gauges.empty()) {
-    gauges_ = std::make_unique<GaugeSet>(std::move(gauges), SampleSettings::from_header(header_),
-                                         std::array<double, 4>{header_.mass_bound, header_.mass_bound,
-                                                               header_.mass_bound, header_.mass_fluid});
+    gauges_ =
+        std::make_unique<GaugeSet>(std::move(gauges), SampleSettings::from_header(header_),
+                                   std::array<double, 4>{header_.mass_bound, header_.mass_bound,
+                                                         header_.mass_bound, header_.mass_fluid});
     if (options_.restart) gauges_->resume(options_.rundir, time_ - dt_previous_);
   }
 }
@@ -299,7 +318,9 @@ CellGrid Simulation::local_grid(std::span<const double> pos) const {
   const std::int64_t n = static_cast<std::int64_t>(rows);
   constexpr std::int32_t kTop = std::numeric_limits<std::int32_t>::max();
   std::int32_t lo0 = kTop, lo1 = kTop, lo2 = kTop, hi0 = 0, hi1 = 0, hi2 = 0;
-#pragma omp parallel for schedule(static) reduction(min : lo0, lo1, lo2) reduction(max : hi0, hi1, hi2)
+#pragma omp parallel for schedule(static) reduction(min                            \
+                                                    : lo0, lo1, lo2) reduction(max \
+                                                                               : hi0, hi1, hi2)
   for (std::int64_t i = 0; i < n; ++i) {
     const std::size_t r = static_cast<std::size_t>(i);
     const CellCoords c = grid_.global_coords(pos[3 * r], pos[3 * r + 1], pos[3 * r + 2]);
@@ -327,7 +348,8 @@ void Simulation::build_merged() {
   merged_rows_.clear();
   for (std::size_t r = 0; r < state_.owned; ++r)
     if (near[r]) merged_rows_.push_back(static_cast<std::uint32_t>(r));
-  for (std::size_t r = state_.owned; r < state_.size(); ++r) merged_rows_.push_back(static_cast<std::uint32_t>(r));
+  for (std::size_t r = state_.owned; r < state_.size(); ++r)
+    merged_rows_.push_back(static_cast<std::uint32_t>(r));
   merged_pos_.resize(3 * merged_rows_.size());
   merged_id_.resize(merged_rows_.size());
   for (std::size_t k = 0; k < merged_rows_.size(); ++k) {
@@ -366,16 +388,17 @@ void Simulation::correct_boundaries() {
   if (ranks_ == 1) {
     mdbc_correct(state_, cells_, {}, {}, mdbc_settings_, scratch_, wall);
     if (no_penetration_)
-      no_penetration_changed_ += mdbc_no_penetration(state_, cells_, {}, {}, mdbc_settings_, verlet, scratch_);
+      no_penetration_changed_ +=
+          mdbc_no_penetration(state_, cells_, {}, {}, mdbc_settings_, verlet, scratch_);
     return;
   }
   mdbc_correct(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_, scratch_, wall);
   mdbc_correct(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_, scratch_, wall);
   if (no_penetration_) {
-    no_penetration_changed_ +=
-        mdbc_no_penetration(state_, cells_, {}, halo_->interior_rows(), mdbc_settings_, verlet, scratch_);
-    no_penetration_changed_ +=
-        mdbc_no_penetration(state_, merged_, row_of_sorted_, border_targets_, mdbc_settings_, verlet, scratch_);
+    no_penetration_changed_ += mdbc_no_penetration(state_, cells_, {}, halo_->interior_rows(),
+                                                   mdbc_settings_, verlet, scratch_);
+    no_penetration_changed_ += mdbc_no_penetration(state_, merged_, row_of_sorted_, border_targets_,
+                                                   mdbc_settings_, verlet, scratch_);
   }
 }
 
@@ -435,7 +458,8 @@ void Simulation::pass(bool first) {
   if (ranks_ == 1) return;
   ++passes_;
   if (arrived) ++passes_hidden_;
-  figures_.wait_seconds += full_exchange ? halo_->finish_full(state_) : halo_->finish_refresh(state_);
+  figures_.wait_seconds +=
+      full_exchange ? halo_->finish_full(state_) : halo_->finish_refresh(state_);
   if (interior.size() == state_.owned) return;  // no border particle on this rank
   t.restart();
   if (!merged_ready) build_merged();
@@ -479,7 +503,8 @@ double Simulation::step() {
   if (clamped) ++dt_clamped_;
   t.restart();
   if (case_.parameters.step_algorithm == 2) {
-    if (shifting_) count_shift(shifting_displacement(state_, derivatives_, 0.5 * dt, shift_settings_));
+    if (shifting_)
+      count_shift(shifting_displacement(state_, derivatives_, 0.5 * dt, shift_settings_));
     symplectic_predictor(state_, derivatives_, dt, rho0);
     move_boundaries(time_, time_ + 0.5 * dt);
     figures_.compute_seconds += t.seconds();
@@ -518,11 +543,13 @@ void Simulation::keep_sps_stress() {
 void Simulation::move_boundaries(double t0, double t1) {
   if (motion_.empty()) return;  // scenes without motion run nothing here
   const std::size_t n = state_.owned;
-  motion_.move(MovingRows{std::span<double>(state_.pos.data(), 3 * n), std::span<float>(state_.vel.data(), 3 * n),
-                          std::span<const std::uint8_t>(state_.type.data(), n),
-                          std::span<const std::uint16_t>(state_.mk.data(), n),
-                          mdbc_ ? std::span<float>(state_.normal.data(), 3 * n) : std::span<float>()},
-               t0, t1, mdbc_ && mdbc_settings_.slip_mode != 1);
+  motion_.move(
+      MovingRows{std::span<double>(state_.pos.data(), 3 * n),
+                 std::span<float>(state_.vel.data(), 3 * n),
+                 std::span<const std::uint8_t>(state_.type.data(), n),
+                 std::span<const std::uint16_t>(state_.mk.data(), n),
+                 mdbc_ ? std::span<float>(state_.normal.data(), 3 * n) : std::span<float>()},
+      t0, t1, mdbc_ && mdbc_settings_.slip_mode != 1);
 }
 
 void Simulation::maybe_rebalance(RunLog* log) {
@@ -534,10 +561,12 @@ void Simulation::maybe_rebalance(RunLog* log) {
   figures_.communication_seconds += r->seconds;
   rebalances_.push_back(*r);
   if (log)
-    log->line(format("Rebalance at step %lld: max/mean %s %.3f -> %.3f, %llu blocks and %llu particles moved, %.3g s",
-                     static_cast<long long>(r->step), options_.balance_by_cost ? "cost" : "particles",
-                     r->imbalance_before, r->imbalance_after, static_cast<unsigned long long>(r->blocks_moved),
-                     static_cast<unsigned long long>(r->particles_moved), r->seconds));
+    log->line(format(
+        "Rebalance at step %lld: max/mean %s %.3f -> %.3f, %llu blocks and %llu particles moved, "
+        "%.3g s",
+        static_cast<long long>(r->step), options_.balance_by_cost ? "cost" : "particles",
+        r->imbalance_before, r->imbalance_after, static_cast<unsigned long long>(r->blocks_moved),
+        static_cast<unsigned long long>(r->particles_moved), r->seconds));
 }
 
 void Simulation::write_part(PartWriter& parts) {
@@ -589,30 +618,37 @@ void Simulation::announce(RunLog* log, std::uint64_t particles_at_start, int thr
   const auto say = [&](const std::string& text) {
     if (log) log->line(text);
   };
-  say(format("Breakwater solver: %s, %dD, %llu particles (%llu fluid), %d rank%s x %d threads", options_.rundir.c_str(),
-             constants_.dim, static_cast<unsigned long long>(particles_at_start),
-             static_cast<unsigned long long>(initial_fluid_), ranks_, ranks_ == 1 ? "" : "s", threads));
-  say(format("Physics: kernel %s, viscosity %s (%g), density diffusion %s (%g), %s, boundary %s", interactor_->kernel_name.c_str(),
-             interactor_->viscosity_name.c_str(), case_.parameters.visco, interactor_->diffusion_name.c_str(),
-             case_.parameters.density_dt_value, case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet",
-             mdbc_ ? "mDBC" : "DBC"));
+  say(format(
+      "Breakwater solver: %s, %dD, %llu particles (%llu fluid), %d rank%s x %d threads",
+      options_.rundir.c_str(), constants_.dim, static_cast<unsigned long long>(particles_at_start),
+      static_cast<unsigned long long>(initial_fluid_), ranks_, ranks_ == 1 ? "" : "s", threads));
+  say(format(
+      "Physics: kernel %s, viscosity %s (%g), density diffusion %s (%g), %s, boundary %s",
+      interactor_->kernel_name.c_str(), interactor_->viscosity_name.c_str(), case_.parameters.visco,
+      interactor_->diffusion_name.c_str(), case_.parameters.density_dt_value,
+      case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet", mdbc_ ? "mDBC" : "DBC"));
   if (shifting_) {
-    static const char* const kModes[] = {"", "none near boundaries", "none near fixed boundaries", "full"};
+    static const char* const kModes[] = {"", "none near boundaries", "none near fixed boundaries",
+                                         "full"};
     say(format("Shifting %d (%s): ShiftCoef %g, ShiftTFS %g%s", case_.parameters.shifting,
                kModes[case_.parameters.shifting], shift_settings_.coef, shift_settings_.tfs,
                shift_settings_.tfs > 0 ? "" : " (no free-surface detection)"));
   }
-  say(format("h %.6g, cs0 %.6g, dt_min %.3g, TimeMax %g, TimeOut %g", constants_.h, dt_rule_.cs0, dt_rule_.dt_min,
-             time_max_, time_out_));
+  say(format("h %.6g, cs0 %.6g, dt_min %.3g, TimeMax %g, TimeOut %g", constants_.h, dt_rule_.cs0,
+             dt_rule_.dt_min, time_max_, time_out_));
   if (ranks_ > 1) {
     const auto [max_owned, sum] = max_and_sum(state_.owned, peers_);
-    say(format("Decomposition: Zoltan HSFC over blocks of %d^%d cells (%.4g m); max/mean particles per rank %.3f",
-               decomposition_->block_edge_cells(), constants_.dim, grid_.cell_size * decomposition_->block_edge_cells(),
-               static_cast<double>(max_owned) * ranks_ / std::max<double>(1, static_cast<double>(sum))));
+    say(format(
+        "Decomposition: Zoltan HSFC over blocks of %d^%d cells (%.4g m); max/mean particles per "
+        "rank %.3f",
+        decomposition_->block_edge_cells(), constants_.dim,
+        grid_.cell_size * decomposition_->block_edge_cells(),
+        static_cast<double>(max_owned) * ranks_ / std::max<double>(1, static_cast<double>(sum))));
   }
-  for (const std::string& line : integrator_warnings(case_.parameters, case_.constants.cflnumber)) say("Warning: " + line);
-  for (const std::string& line : mdbc_warnings(case_.parameters.boundary, case_.parameters.slip_mode,
-                                               case_.parameters.visco_treatment))
+  for (const std::string& line : integrator_warnings(case_.parameters, case_.constants.cflnumber))
+    say("Warning: " + line);
+  for (const std::string& line : mdbc_warnings(
+           case_.parameters.boundary, case_.parameters.slip_mode, case_.parameters.visco_treatment))
     say("Warning: " + line);
   for (const std::string& line : motion_.describe()) say("Motion: " + line);
   for (const std::string& line : motion_.warnings()) say("Warning: " + line);
@@ -629,8 +665,9 @@ std::uint64_t Simulation::exclude_step(RunLog* log, PartWriter& parts) {
   if (excluded_.size() != excluded_before) {
     for (std::size_t k = excluded_before; k < excluded_.size() && k < excluded_before + 5; ++k) {
       const ExcludedParticle& e = excluded_[k];
-      say(format("Excluded particle %llu at (%.4g, %.4g, %.4g), t %.6g: %s", static_cast<unsigned long long>(e.id),
-                 e.pos[0], e.pos[1], e.pos[2], e.time, exclusion_reason_name(e.reason)));
+      say(format("Excluded particle %llu at (%.4g, %.4g, %.4g), t %.6g: %s",
+                 static_cast<unsigned long long>(e.id), e.pos[0], e.pos[1], e.pos[2], e.time,
+                 exclusion_reason_name(e.reason)));
     }
     if (excluded_.size() - excluded_before > 5) {
       say(format("... and %zu more at this step", excluded_.size() - excluded_before - 5));
@@ -648,10 +685,13 @@ void Simulation::report(RunLog* log, const RunTotals& totals) {
   const double seconds = totals.seconds;
   // Per-rank figures to rank 0.
   figures_.particles = state_.owned;
-  figures_.halo_particles = steps > 0 ? static_cast<double>(halo_rows_sum_) / static_cast<double>(steps) : 0;
-  figures_.halo_sent = steps > 0 ? static_cast<double>(halo_sent_sum_) / static_cast<double>(steps) : 0;
+  figures_.halo_particles =
+      steps > 0 ? static_cast<double>(halo_rows_sum_) / static_cast<double>(steps) : 0;
+  figures_.halo_sent =
+      steps > 0 ? static_cast<double>(halo_sent_sum_) / static_cast<double>(steps) : 0;
   figures_.neighbour_ranks = halo_->neighbour_ranks();
-  const std::vector<RankFigures> all = peers_.gather_to_root(std::span<const RankFigures>(&figures_, 1));
+  const std::vector<RankFigures> all =
+      peers_.gather_to_root(std::span<const RankFigures>(&figures_, 1));
   std::uint64_t hidden[2] = {passes_hidden_, passes_};
   const std::uint64_t pairs = peers_.sum(count_.pairs);
   peers_.sum(std::span<std::uint64_t>(hidden));
@@ -666,7 +706,8 @@ void Simulation::report(RunLog* log, const RunTotals& totals) {
     summary.steps = steps;
     summary.sim_time = time_;
     summary.wall_seconds = seconds;
-    summary.ns_per_particle_step = totals.particle_steps > 0 ? seconds * 1e9 / static_cast<double>(totals.particle_steps) : 0;
+    summary.ns_per_particle_step =
+        totals.particle_steps > 0 ? seconds * 1e9 / static_cast<double>(totals.particle_steps) : 0;
     summary.interactions_per_second = seconds > 0 ? static_cast<double>(pairs) / seconds : 0;
     summary.ranks = ranks_;
     summary.threads = totals.threads;
@@ -683,12 +724,16 @@ void Simulation::report(RunLog* log, const RunTotals& totals) {
     summary.density_diffusion = interactor_->diffusion_name;
     summary.integrator = case_.parameters.step_algorithm == 2 ? "Symplectic" : "Verlet";
     summary.rebalances = static_cast<int>(rebalances_.size());
-    summary.halo_passes_hidden = hidden[1] > 0 ? static_cast<double>(hidden[0]) / static_cast<double>(hidden[1]) : 0;
+    summary.halo_passes_hidden =
+        hidden[1] > 0 ? static_cast<double>(hidden[0]) / static_cast<double>(hidden[1]) : 0;
     if (ranks_ > 1) summary.per_rank = all;
     write_run_json(options_.rundir, summary);
-    say(format("%s: t %.6g s, %lld steps, %.1f s wall, %.1f ns per particle-step, %zu excluded, dt raised to DtMin %llu times",
-               totals.reason.c_str(), time_, static_cast<long long>(summary.steps), seconds, summary.ns_per_particle_step,
-               excluded_.size(), static_cast<unsigned long long>(dt_clamped_)));
+    say(
+        format("%s: t %.6g s, %lld steps, %.1f s wall, %.1f ns per particle-step, %zu excluded, dt "
+               "raised to DtMin %llu times",
+               totals.reason.c_str(), time_, static_cast<long long>(summary.steps), seconds,
+               summary.ns_per_particle_step, excluded_.size(),
+               static_cast<unsigned long long>(dt_clamped_)));
     if (ranks_ > 1) {
       double wait = 0, comm = 0, compute = 0;
       for (const RankFigures& f : all) {
@@ -696,7 +741,9 @@ void Simulation::report(RunLog* log, const RunTotals& totals) {
         comm = std::max(comm, f.communication_seconds);
         compute = std::max(compute, f.compute_seconds);
       }
-      say(format("Ranks: compute up to %.3g s, communication up to %.3g s, halo wait up to %.3g s; halo already "
+      say(
+          format("Ranks: compute up to %.3g s, communication up to %.3g s, halo wait up to %.3g s; "
+                 "halo already "
                  "there after interior work in %.0f%% of passes; %zu rebalances",
                  compute, comm, wait, 100 * summary.halo_passes_hidden, rebalances_.size()));
     }
@@ -715,7 +762,8 @@ RunResult Simulation::run() {
   const std::uint64_t particles_at_start = max_and_sum(state_.owned, peers_)[1];
   announce(log ? &*log : nullptr, particles_at_start, threads);
   if (options_.restart) {
-    say(format("Restart from checkpoint at t %.6g (step %lld)", time_, static_cast<long long>(step_)));
+    say(format("Restart from checkpoint at t %.6g (step %lld)", time_,
+               static_cast<long long>(step_)));
     parts.forget_from(next_part_);
   } else {
     parts.forget_from(0);
@@ -731,12 +779,16 @@ RunResult Simulation::run() {
   std::uint64_t clamped_reported = dt_clamped_;
   while (time_ < time_max_) {
     const double dt = step();
-    if (dt_clamped_ > clamped_reported && (clamped_reported == 0 || dt_clamped_ >= 2 * clamped_reported)) {
+    if (dt_clamped_ > clamped_reported &&
+        (clamped_reported == 0 || dt_clamped_ >= 2 * clamped_reported)) {
       // A collapsing dt is announced when it first happens, then at each doubling of the count.
-      say(format("Warning: dt raised to DtMin %.3g s at step %lld (t %.6g s), %llu time%s so far: the CFL, force or "
+      say(
+          format("Warning: dt raised to DtMin %.3g s at step %lld (t %.6g s), %llu time%s so far: "
+                 "the CFL, force or "
                  "viscous limit asks for less (max |a| %.4g m/s^2); the run goes on with DtMin",
-                 dt_rule_.dt_min, static_cast<long long>(step_ + 1), time_, static_cast<unsigned long long>(dt_clamped_),
-                 dt_clamped_ == 1 ? "" : "s", static_cast<double>(derivatives_.max_ace)));
+                 dt_rule_.dt_min, static_cast<long long>(step_ + 1), time_,
+                 static_cast<unsigned long long>(dt_clamped_), dt_clamped_ == 1 ? "" : "s",
+                 static_cast<double>(derivatives_.max_ace)));
       clamped_reported = dt_clamped_;
     }
     time_ += dt;
@@ -760,7 +812,9 @@ RunResult Simulation::run() {
     }
     if (static_cast<double>(excluded_.size()) > stop_count) {
       reason = "parts out limit";
-      say(format("Stopping: %zu fluid particles excluded, more than the limit %.0f (PartsOutMax/MinFluidStop)",
+      say(
+          format("Stopping: %zu fluid particles excluded, more than the limit %.0f "
+                 "(PartsOutMax/MinFluidStop)",
                  excluded_.size(), stop_count));
       if (!output_due) {
         write_part(parts);
@@ -774,7 +828,8 @@ RunResult Simulation::run() {
   const double seconds = wall.seconds();
 
   const std::int64_t steps = step_ - first_step;
-  report(log ? &*log : nullptr, {reason, steps, seconds, particle_steps, particles_at_start, threads});
+  report(log ? &*log : nullptr,
+         {reason, steps, seconds, particle_steps, particles_at_start, threads});
   return {reason, steps, time_, next_part_};
 }
 

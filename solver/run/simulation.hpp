@@ -15,19 +15,19 @@
 #include "case/case_def.hpp"
 #include "io/particle_arrays.hpp"
 #include "neighbour/cell_list.hpp"
-#include "solver/output/excluded.hpp"
 #include "solver/gauges/gauges.hpp"
 #include "solver/motion/damping.hpp"
 #include "solver/motion/motion.hpp"
+#include "solver/output/excluded.hpp"
 #include "solver/output/run_report.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/exchange.hpp"
 #include "solver/parallel/load_balancer.hpp"
-#include "solver/run/exclusion.hpp"
 #include "solver/parallel/ranks.hpp"
 #include "solver/physics/interactor.hpp"
 #include "solver/physics/mdbc.hpp"
 #include "solver/physics/shifting.hpp"
+#include "solver/run/exclusion.hpp"
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
@@ -42,9 +42,10 @@ struct RunOptions {
   bool progress = true;
   std::int64_t max_steps = 0;  ///< > 0: stop after this many steps (benchmarks)
   MPI_Comm comm = MPI_COMM_WORLD;
-  double balance_tolerance = 1.2;  ///< repartition when max/mean particles per rank passes this
+  double balance_tolerance = 1.2;      ///< repartition when max/mean particles per rank passes this
   std::int64_t balance_interval = 10;  ///< at least this many steps between repartitions
-  bool balance_by_cost = false;  ///< weigh blocks by measured cost (candidate neighbours), not particles
+  bool balance_by_cost =
+      false;  ///< weigh blocks by measured cost (candidate neighbours), not particles
 };
 
 /// How a run ended.
@@ -72,20 +73,21 @@ class Simulation {
  private:
   void load();
   // The parts of load(), in order:
-  void load_case();        ///< case.xml, the particle header, constants, dt rule, interactor, grid
-  void load_particles();   ///< this rank's slab of initial.h5, or of the checkpoint with the run's state
-  double set_up_mdbc();    ///< the normals and mDBC's settings; returns the longest normal
-  void set_up_trace();     ///< the trace field (BREAKWATER_TRACE_FIELD=1)
+  void load_case();  ///< case.xml, the particle header, constants, dt rule, interactor, grid
+  void
+  load_particles();  ///< this rank's slab of initial.h5, or of the checkpoint with the run's state
+  double set_up_mdbc();  ///< the normals and mDBC's settings; returns the longest normal
+  void set_up_trace();   ///< the trace field (BREAKWATER_TRACE_FIELD=1)
   void set_up_decomposition(double normal_max);  ///< blocks, halo, partition, migration, history
   void set_up_pass_state();                      ///< shifting's settings, SPS's stress, the arena
   void set_up_motion_and_gauges();               ///< motions, wave paddles, damping, gauges
   std::string case_path() const;
   std::string initial_path() const;
   void sort_particles();
-  void pass(bool first);          ///< one interaction pass with the halo
-  void build_merged();            ///< the list of border, near-border and halo rows
-  void correct_boundaries();      ///< mDBC: boundary densities from their ghost nodes
-  double step();                  ///< one time step; returns dt
+  void pass(bool first);      ///< one interaction pass with the halo
+  void build_merged();        ///< the list of border, near-border and halo rows
+  void correct_boundaries();  ///< mDBC: boundary densities from their ghost nodes
+  double step();              ///< one time step; returns dt
   void write_part(class PartWriter& parts);
   /// run()'s parts: the set-up lines of run.log; one step's exclusions (gathered, logged,
   /// written to excluded.h5; returns how many); the closing figures (run.json, run.log).
@@ -118,7 +120,7 @@ class Simulation {
   ScratchArena scratch_;
   std::unique_ptr<Interactor> interactor_;
   DtRule dt_rule_;
-  CellGrid grid_;                 ///< the global grid
+  CellGrid grid_;  ///< the global grid
   std::unique_ptr<Decomposition> decomposition_;
   std::unique_ptr<Halo> halo_;
   std::unique_ptr<GaugeSet> gauges_;  ///< null when the case has none
@@ -127,23 +129,23 @@ class Simulation {
   /// SPS viscosity: the owned rows take the stress the last pass computed, for the next one.
   void keep_sps_stress();
   void move_boundaries(double t0, double t1);
-  bool mdbc_ = false;             ///< Boundary 2
-  bool trace_ = false;            ///< BREAKWATER_TRACE_FIELD=1: the trace field is carried and checked
+  bool mdbc_ = false;   ///< Boundary 2
+  bool trace_ = false;  ///< BREAKWATER_TRACE_FIELD=1: the trace field is carried and checked
   MdbcSettings mdbc_settings_;
   /// SlipMode 2 and 3 with moving boundaries: each owned row's wall velocity at the step's
   /// start (zero for fixed rows), refilled before each correction; empty otherwise.
   std::vector<float> wall_vel_;
-  bool no_penetration_ = false;   ///< NoPenetration 1 (with mDBC)
+  bool no_penetration_ = false;               ///< NoPenetration 1 (with mDBC)
   std::uint64_t no_penetration_changed_ = 0;  ///< fluid particle-steps it changed, this rank
-  bool shifting_ = false;         ///< Shifting 1 to 3
+  bool shifting_ = false;                     ///< Shifting 1 to 3
   ShiftSettings shift_settings_;
-  ShiftCount shift_count_;        ///< fluid particle-moves shifted and capped, this rank
+  ShiftCount shift_count_;  ///< fluid particle-moves shifted and capped, this rank
   void count_shift(const ShiftCount& c) {
     shift_count_.moved += c.moved;
     shift_count_.capped += c.capped;
   }
-  CellList cells_;                ///< owned rows (the state is sorted by it)
-  CellList merged_;               ///< owned and halo rows, for border particles
+  CellList cells_;   ///< owned rows (the state is sorted by it)
+  CellList merged_;  ///< owned and halo rows, for border particles
   std::vector<std::uint32_t> row_of_sorted_, border_targets_, merged_rows_;
   std::vector<double> merged_pos_;
   std::vector<std::uint64_t> merged_id_;
@@ -152,7 +154,7 @@ class Simulation {
   InteractionCount count_;
   std::vector<ExcludedParticle> excluded_;
   std::uint64_t initial_fluid_ = 0;
-  std::uint64_t id_end_ = 0;      ///< one past the largest particle id
+  std::uint64_t id_end_ = 0;  ///< one past the largest particle id
   double time_ = 0;
   std::int64_t step_ = 0;
   std::int64_t verlet_counter_ = 0;

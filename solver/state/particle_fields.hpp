@@ -26,25 +26,25 @@ enum FieldRole : unsigned {
 // the rows (cell order, id order) and compacted when rows are dropped; a field other than the
 // file columns is held only while ParticleState::has() says so (its array is empty otherwise).
 // The order of the lines is the order of the fields in the records sent between ranks.
-#define SPH_PARTICLE_FIELDS(X)                                                                 \
+#define SPH_PARTICLE_FIELDS(X)                                                                     \
   /* The particle files' columns: position x y z, velocity, density, ParticleType code, id, mk. */ \
-  X(pos, double, 3, "pos", kFileColumn | kPart | kMigrated | kHaloFull | kHaloRefresh)                 \
-  X(vel, float, 3, "vel", kFileColumn | kPart | kMigrated | kHaloFull | kHaloRefresh)                  \
-  X(rho, float, 1, "rho", kFileColumn | kPart | kMigrated | kHaloFull | kHaloRefresh)                  \
-  X(type, std::uint8_t, 1, "type", kFileColumn | kPart | kMigrated | kHaloFull)                        \
-  X(id, std::uint64_t, 1, "id", kFileColumn | kPart | kMigrated | kHaloFull)                           \
-  X(mk, std::uint16_t, 1, "mk", kFileColumn | kPart | kMigrated | kHaloRows)                           \
-  /* Integrator history: Symplectic's start of step, Verlet's previous step. */                \
-  X(pos_prev, double, 3, "pos_prev", kMigrated | kCheckpoint)                                  \
-  X(vel_prev, float, 3, "vel_prev", kMigrated | kCheckpoint)                                   \
-  X(rho_prev, float, 1, "rho_prev", kMigrated | kCheckpoint)                                   \
-  /* Laminar + SPS: tau / rho (xx xy xz yy yz zz) of the last pass, read by the next. */       \
-  X(tau, float, 6, "sps_tau", kMigrated | kHaloFull | kHaloRefresh | kCheckpoint)              \
-  /* mDBC: the vector to the ghost node; the no-penetration condition adds it to the halo     \
-     (Halo::carry). */                                                                         \
-  X(normal, float, 3, "normal", kMigrated | kCheckpoint)                                       \
-  /* Diagnostics (BREAKWATER_TRACE_FIELD=1): a value fixed by the particle's id, checked      \
-     wherever the particle goes (solver/state/trace_field.hpp). */                            \
+  X(pos, double, 3, "pos", kFileColumn | kPart | kMigrated | kHaloFull | kHaloRefresh)             \
+  X(vel, float, 3, "vel", kFileColumn | kPart | kMigrated | kHaloFull | kHaloRefresh)              \
+  X(rho, float, 1, "rho", kFileColumn | kPart | kMigrated | kHaloFull | kHaloRefresh)              \
+  X(type, std::uint8_t, 1, "type", kFileColumn | kPart | kMigrated | kHaloFull)                    \
+  X(id, std::uint64_t, 1, "id", kFileColumn | kPart | kMigrated | kHaloFull)                       \
+  X(mk, std::uint16_t, 1, "mk", kFileColumn | kPart | kMigrated | kHaloRows)                       \
+  /* Integrator history: Symplectic's start of step, Verlet's previous step. */                    \
+  X(pos_prev, double, 3, "pos_prev", kMigrated | kCheckpoint)                                      \
+  X(vel_prev, float, 3, "vel_prev", kMigrated | kCheckpoint)                                       \
+  X(rho_prev, float, 1, "rho_prev", kMigrated | kCheckpoint)                                       \
+  /* Laminar + SPS: tau / rho (xx xy xz yy yz zz) of the last pass, read by the next. */           \
+  X(tau, float, 6, "sps_tau", kMigrated | kHaloFull | kHaloRefresh | kCheckpoint)                  \
+  /* mDBC: the vector to the ghost node; the no-penetration condition adds it to the halo          \
+     (Halo::carry). */                                                                             \
+  X(normal, float, 3, "normal", kMigrated | kCheckpoint)                                           \
+  /* Diagnostics (BREAKWATER_TRACE_FIELD=1): a value fixed by the particle's id, checked           \
+     wherever the particle goes (solver/state/trace_field.hpp). */                                 \
   X(trace, std::uint64_t, 1, "trace", kMigrated | kHaloFull | kHaloRefresh | kCheckpoint | kPart)
 
 /// The fields by name: Field::pos, Field::tau, ...
@@ -86,8 +86,12 @@ inline constexpr std::array<unsigned, kFieldCount> kFieldRoles = {
 #undef SPH_FIELD_ROLES
 };
 
-inline constexpr const char* field_name(Field f) { return kFieldNames[static_cast<int>(f)]; }
-inline constexpr unsigned field_roles(Field f) { return kFieldRoles[static_cast<int>(f)]; }
+inline constexpr const char* field_name(Field f) {
+  return kFieldNames[static_cast<int>(f)];
+}
+inline constexpr unsigned field_roles(Field f) {
+  return kFieldRoles[static_cast<int>(f)];
+}
 
 /// Calls f(FieldDef<...>{}, array) for every field of `s` (a ParticleState, const or not), in
 /// the order of SPH_PARTICLE_FIELDS.

@@ -14,9 +14,9 @@
 namespace sph::solver {
 
 struct RecordLayout {
-  std::array<bool, kFieldCount> in{};               ///< fields in the record
-  std::array<std::size_t, kFieldCount> offset{};    ///< their byte offsets
-  std::size_t bytes = 0;                            ///< bytes per record
+  std::array<bool, kFieldCount> in{};             ///< fields in the record
+  std::array<std::size_t, kFieldCount> offset{};  ///< their byte offsets
+  std::size_t bytes = 0;                          ///< bytes per record
 
   /// The fields `s` holds whose roles meet `roles`, and those of `also` that it holds.
   static RecordLayout of(const ParticleState& s, unsigned roles, std::span<const Field> also = {}) {

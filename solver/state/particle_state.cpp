@@ -160,7 +160,8 @@ LentArrays::~LentArrays() {
 ParticleArrays arrays_in_id_order(const ParticleState& s) {
   std::vector<std::uint32_t> order(s.owned);
   std::iota(order.begin(), order.end(), 0u);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return s.id[a] < s.id[b]; });
   ParticleArrays out;
   out.resize(s.owned);
 #pragma omp parallel for schedule(static)

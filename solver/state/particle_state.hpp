@@ -32,9 +32,13 @@ struct ParticleState {
   bool has(Field f) const {
     return (field_roles(f) & kFileColumn) != 0 || live_[static_cast<int>(f)];
   }
-  void set_has(Field f, bool on) { live_[static_cast<int>(f)] = on; }
+  void set_has(Field f, bool on) {
+    live_[static_cast<int>(f)] = on;
+  }
 
-  std::uint64_t size() const { return id.size(); }
+  std::uint64_t size() const {
+    return id.size();
+  }
   /// Removes the halo rows (rows >= owned) of the fields a halo carries.
   void drop_halo();
 

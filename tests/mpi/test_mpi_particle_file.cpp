@@ -286,14 +286,14 @@ TEST(MpiParticleFile, MissingFileFailsEveryRank) {
   EXPECT_THROW(read_particle_rows(path, {0, 0}, world()), IoError);
 }
 
-
 }  // namespace
 }  // namespace sph
 
 int main(int argc, char** argv) {
-  return sph::test::run_mpi_tests(argc, argv, "test_mpi_particle_file", true, [](const sph::test::MpiTestWorld& w) {
-    sph::g_rank = w.rank;
-    sph::g_size = w.size;
-    sph::g_dir = w.dir;
-  });
+  return sph::test::run_mpi_tests(argc, argv, "test_mpi_particle_file", true,
+                                  [](const sph::test::MpiTestWorld& w) {
+                                    sph::g_rank = w.rank;
+                                    sph::g_size = w.size;
+                                    sph::g_dir = w.dir;
+                                  });
 }

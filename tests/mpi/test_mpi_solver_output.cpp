@@ -594,14 +594,14 @@ TEST(MpiSolverOutput, CheckpointProblemOnOneRankFailsEveryRankAndKeepsTheOldOne)
                              absent + "/checkpoint.h5", "not a checkpoint");
 }
 
-
 }  // namespace
 }  // namespace sph::solver
 
 int main(int argc, char** argv) {
-  return sph::test::run_mpi_tests(argc, argv, "test_mpi_solver_output", true, [](const sph::test::MpiTestWorld& w) {
-    sph::solver::g_rank = w.rank;
-    sph::solver::g_size = w.size;
-    sph::solver::g_dir = w.dir;
-  });
+  return sph::test::run_mpi_tests(argc, argv, "test_mpi_solver_output", true,
+                                  [](const sph::test::MpiTestWorld& w) {
+                                    sph::solver::g_rank = w.rank;
+                                    sph::solver::g_size = w.size;
+                                    sph::solver::g_dir = w.dir;
+                                  });
 }

@@ -20,8 +20,8 @@ namespace sph::solver {
 namespace {
 
 int g_rank = 0, g_size = 1;
-constexpr double kH = 0.05;   // cell edge; blocks of 2 cells = 0.1 = the kernel support 2h
-constexpr int kSide = 20;     // lattice of kSide^3 particles at spacing kH in [0, 1)^3
+constexpr double kH = 0.05;  // cell edge; blocks of 2 cells = 0.1 = the kernel support 2h
+constexpr int kSide = 20;    // lattice of kSide^3 particles at spacing kH in [0, 1)^3
 
 CellGrid test_grid() {
   CellGrid g = CellGrid::covering({0, 0, 0}, {1, 1, 1}, kH, 3);
@@ -36,7 +36,8 @@ ParticleState dealt_lattice() {
   s.set_has(Field::rho_prev, true);
   for (int k = 0; k < kSide * kSide * kSide; ++k) {
     if (k % g_size != g_rank) continue;
-    const double p[3] = {(k % kSide + 0.5) * kH, (k / kSide % kSide + 0.5) * kH, (k / (kSide * kSide) + 0.5) * kH};
+    const double p[3] = {(k % kSide + 0.5) * kH, (k / kSide % kSide + 0.5) * kH,
+                         (k / (kSide * kSide) + 0.5) * kH};
     for (int c = 0; c < 3; ++c) {
       s.pos.push_back(p[c]);
       s.pos_prev.push_back(p[c] - 1e-3 * (c + 1));
@@ -55,7 +56,8 @@ ParticleState dealt_lattice() {
 
 void partition_by_count(Decomposition& d, const ParticleState& s) {
   std::unordered_map<std::uint64_t, double> count;
-  for (std::size_t r = 0; r < s.owned; ++r) count[d.block_of(s.pos[3 * r], s.pos[3 * r + 1], s.pos[3 * r + 2])] += 1;
+  for (std::size_t r = 0; r < s.owned; ++r)
+    count[d.block_of(s.pos[3 * r], s.pos[3 * r + 1], s.pos[3 * r + 2])] += 1;
   std::vector<std::uint64_t> blocks;
   std::vector<double> weights;
   for (const auto& [b, w] : count) {
@@ -76,7 +78,8 @@ void expect_fields(const ParticleState& s, std::size_t r) {
   EXPECT_EQ(s.rho_prev[r], 999.0f + static_cast<float>(k % 89));
   EXPECT_EQ(s.mk[r], k % 7);
   EXPECT_EQ(s.type[r], k % 4);
-  for (int c = 0; c < 3; ++c) EXPECT_EQ(s.pos_prev[3 * r + c], s.pos[3 * r + c] - 1e-3 * (c + 1)) << "id " << k;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_EQ(s.pos_prev[3 * r + c], s.pos[3 * r + c] - 1e-3 * (c + 1)) << "id " << k;
 }
 
 std::uint64_t global_sum(std::uint64_t v) {
@@ -113,7 +116,8 @@ TEST(Exchange, ParticleCrossingTwoSubdomainsGoesStraightToItsOwner) {
   const int last = g_size - 1;
   std::array<double, 3> target{-1, -1, -1};
   for (int k = 0; k < kSide * kSide * kSide && target[0] < 0; ++k) {
-    const double p[3] = {(k % kSide + 0.5) * kH, (k / kSide % kSide + 0.5) * kH, (k / (kSide * kSide) + 0.5) * kH};
+    const double p[3] = {(k % kSide + 0.5) * kH, (k / kSide % kSide + 0.5) * kH,
+                         (k / (kSide * kSide) + 0.5) * kH};
     if (d.owner(d.block_of(p[0], p[1], p[2])) == last) target = {p[0], p[1], p[2]};
   }
   ASSERT_GE(target[0], 0);
@@ -146,7 +150,8 @@ TEST(Exchange, RankWhoseSubdomainEmptiesKeepsWorking) {
   // Every particle of rank 1 jumps into a block of rank 0 (the first lattice point rank 0 owns).
   std::array<double, 3> target{-1, -1, -1};
   for (int k = 0; k < kSide * kSide * kSide && target[0] < 0; ++k) {
-    const double p[3] = {(k % kSide + 0.5) * kH, (k / kSide % kSide + 0.5) * kH, (k / (kSide * kSide) + 0.5) * kH};
+    const double p[3] = {(k % kSide + 0.5) * kH, (k / kSide % kSide + 0.5) * kH,
+                         (k / (kSide * kSide) + 0.5) * kH};
     if (d.owner(d.block_of(p[0], p[1], p[2])) == 0) target = {p[0], p[1], p[2]};
   }
   if (g_rank == 1) {
@@ -172,7 +177,8 @@ TEST(Exchange, RankWhoseSubdomainEmptiesKeepsWorking) {
   std::uint64_t offset = 0;
   const ParticleState slab = redistribute_by_id(s, kSide * kSide * kSide, MPI_COMM_WORLD, &offset);
   EXPECT_EQ(global_sum(slab.owned), static_cast<std::uint64_t>(kSide * kSide * kSide));
-  for (std::size_t r = 0; r < slab.owned; ++r) EXPECT_EQ(slab.id[r], offset + r);  // ids 0..n-1, in order
+  for (std::size_t r = 0; r < slab.owned; ++r)
+    EXPECT_EQ(slab.id[r], offset + r);  // ids 0..n-1, in order
   for (std::size_t r = 0; r < slab.owned; ++r) expect_fields(slab, r);
 }
 
@@ -181,7 +187,8 @@ TEST(Exchange, HaloHoldsEveryNeighbourOfEveryOwnedParticle) {
   ParticleState s = dealt_lattice();
   // Jitter the lattice so that particles sit at every distance from the block faces.
   for (std::size_t r = 0; r < s.owned; ++r)
-    for (int c = 0; c < 3; ++c) s.pos[3 * r + c] += 0.45 * kH * std::sin(1.7 * static_cast<double>(s.id[r]) + c);
+    for (int c = 0; c < 3; ++c)
+      s.pos[3 * r + c] += 0.45 * kH * std::sin(1.7 * static_cast<double>(s.id[r]) + c);
   partition_by_count(d, s);
   migrate(s, d, MPI_COMM_WORLD);
   Halo halo(MPI_COMM_WORLD);
@@ -194,19 +201,22 @@ TEST(Exchange, HaloHoldsEveryNeighbourOfEveryOwnedParticle) {
   MPI_Allgather(&mine, 1, MPI_INT, counts.data(), 1, MPI_INT, MPI_COMM_WORLD);
   for (int q = 1; q < g_size; ++q) at[q] = at[q - 1] + counts[q - 1];
   std::vector<double> all(static_cast<std::size_t>(at.back() + counts.back()));
-  MPI_Allgatherv(s.pos.data(), mine, MPI_DOUBLE, all.data(), counts.data(), at.data(), MPI_DOUBLE, MPI_COMM_WORLD);
+  MPI_Allgatherv(s.pos.data(), mine, MPI_DOUBLE, all.data(), counts.data(), at.data(), MPI_DOUBLE,
+                 MPI_COMM_WORLD);
   const double r2max = 4 * kH * kH;
   std::uint64_t missing = 0;
   for (std::size_t a = 0; a < s.owned; ++a) {
     std::size_t global = 0, local = 0;
     for (std::size_t b = 0; b < all.size() / 3; ++b) {
       double r2 = 0;
-      for (int c = 0; c < 3; ++c) r2 += (s.pos[3 * a + c] - all[3 * b + c]) * (s.pos[3 * a + c] - all[3 * b + c]);
+      for (int c = 0; c < 3; ++c)
+        r2 += (s.pos[3 * a + c] - all[3 * b + c]) * (s.pos[3 * a + c] - all[3 * b + c]);
       global += r2 < r2max;
     }
     for (std::size_t b = 0; b < s.size(); ++b) {
       double r2 = 0;
-      for (int c = 0; c < 3; ++c) r2 += (s.pos[3 * a + c] - s.pos[3 * b + c]) * (s.pos[3 * a + c] - s.pos[3 * b + c]);
+      for (int c = 0; c < 3; ++c)
+        r2 += (s.pos[3 * a + c] - s.pos[3 * b + c]) * (s.pos[3 * a + c] - s.pos[3 * b + c]);
       local += r2 < r2max;
     }
     missing += global - local;
@@ -222,15 +232,17 @@ TEST(Exchange, HaloHoldsEveryNeighbourOfEveryOwnedParticle) {
   for (std::size_t r = 0; r < s.owned; ++r) s.pos[3 * r] += 1e-4;
   halo.post_refresh(s);
   halo.finish_refresh(s);
-  for (std::size_t k = 0; k < halo_rows; ++k) EXPECT_EQ(s.pos[3 * (s.owned + k)], before[3 * k] + 1e-4);
+  for (std::size_t k = 0; k < halo_rows; ++k)
+    EXPECT_EQ(s.pos[3 * (s.owned + k)], before[3 * k] + 1e-4);
 }
 
 }  // namespace
 }  // namespace sph::solver
 
 int main(int argc, char** argv) {
-  return sph::test::run_mpi_tests(argc, argv, "test_mpi_exchange", false, [](const sph::test::MpiTestWorld& w) {
-    sph::solver::g_rank = w.rank;
-    sph::solver::g_size = w.size;
-  });
+  return sph::test::run_mpi_tests(argc, argv, "test_mpi_exchange", false,
+                                  [](const sph::test::MpiTestWorld& w) {
+                                    sph::solver::g_rank = w.rank;
+                                    sph::solver::g_size = w.size;
+                                  });
 }

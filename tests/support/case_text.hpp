@@ -1,10 +1,10 @@
 #pragma once
 // Builds case XML text for tests: a standard header and parameters around a mainlist.
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include "support/scratch_dirs.hpp"
 
@@ -17,7 +17,8 @@ struct CaseText {
   std::string constants_extra;  ///< appended inside <constantsdef>
   std::string casedef_extra;    ///< appended inside <casedef>
   std::string mainlist;
-  std::string parameters = R"(<parameter key="TimeMax" value="1"/><parameter key="TimeOut" value="0.1"/>)";
+  std::string parameters =
+      R"(<parameter key="TimeMax" value="1"/><parameter key="TimeOut" value="0.1"/>)";
   std::string execution_extra;  ///< appended inside <execution>
   std::string constants =
       R"(<gravity x="0" y="0" z="-9.81"/><rhop0 value="1000"/><hswl value="0" auto="true"/>)"
@@ -29,14 +30,17 @@ struct CaseText {
            constants_extra + "</constantsdef>\n<mkconfig boundcount=\"240\" fluidcount=\"9\"/>\n" +
            "<geometry>\n<definition dp=\"" + dp + "\">\n<pointmin " + pointmin + "/>\n<pointmax " +
            pointmax + "/>\n</definition>\n<commands>\n<mainlist>\n" + mainlist +
-           "\n</mainlist>\n</commands>\n</geometry>\n" + casedef_extra + "</casedef>\n<execution>\n<parameters>\n" +
-           parameters + "\n</parameters>\n" + execution_extra + "</execution>\n</case>\n";
+           "\n</mainlist>\n</commands>\n</geometry>\n" + casedef_extra +
+           "</casedef>\n<execution>\n<parameters>\n" + parameters + "\n</parameters>\n" +
+           execution_extra + "</execution>\n</case>\n";
   }
 };
 
 /// A fresh empty directory under the test temp dir, private to this process (ctest runs
 /// tests in parallel, one process each), removed at exit when every test passed.
-inline std::string fresh_dir(const std::string& name) { return ScratchDirs::instance().fresh(name).string(); }
+inline std::string fresh_dir(const std::string& name) {
+  return ScratchDirs::instance().fresh(name).string();
+}
 
 inline std::string write_text(const std::string& path, const std::string& text) {
   std::ofstream(path) << text;

@@ -48,8 +48,8 @@ inline int run_mpi_tests(int argc, char** argv, const char* name, bool needs_dir
     explicit RankFailurePrinter(int rank) : rank_(rank) {}
     void OnTestPartResult(const ::testing::TestPartResult& r) override {
       if (r.failed())
-        std::fprintf(stderr, "rank %d: %s:%d: %s\n", rank_, r.file_name() ? r.file_name() : "?", r.line_number(),
-                     r.summary());
+        std::fprintf(stderr, "rank %d: %s:%d: %s\n", rank_, r.file_name() ? r.file_name() : "?",
+                     r.line_number(), r.summary());
     }
 
    private:
@@ -62,7 +62,8 @@ inline int run_mpi_tests(int argc, char** argv, const char* name, bool needs_dir
   }
   int failed = RUN_ALL_TESTS();
   MPI_Allreduce(MPI_IN_PLACE, &failed, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  if (world.rank == 0 && failed) std::fprintf(stderr, "%s: FAILED on at least one of %d ranks\n", name, world.size);
+  if (world.rank == 0 && failed)
+    std::fprintf(stderr, "%s: FAILED on at least one of %d ranks\n", name, world.size);
   MPI_Finalize();
   return failed ? 1 : 0;
 }
@@ -76,6 +77,8 @@ inline std::uint64_t splitmix64(std::uint64_t x) {
 }
 
 /// A value in [-10, 10) with all 53 mantissa bits in use.
-inline double full_double(std::uint64_t bits) { return (bits >> 11) * 0x1.0p-53 * 20.0 - 10.0; }
+inline double full_double(std::uint64_t bits) {
+  return (bits >> 11) * 0x1.0p-53 * 20.0 - 10.0;
+}
 
 }  // namespace sph::test

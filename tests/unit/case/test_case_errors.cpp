@@ -130,7 +130,8 @@ TEST(CaseErrors, ShiftingThresholdAtTheDimension) {
 
 TEST(CaseErrors, ShiftingZeroIsAccepted) {
   test::CaseText t;
-  t.parameters += "\n<parameter key=\"Shifting\" value=\"0\"/><parameter key=\"FtPause\" value=\"0\"/>";
+  t.parameters +=
+      "\n<parameter key=\"Shifting\" value=\"0\"/><parameter key=\"FtPause\" value=\"0\"/>";
   EXPECT_NO_THROW(read_case(XmlDoc::parse(t.str(), "ok.xml")));
 }
 
@@ -162,7 +163,8 @@ TEST(CaseErrors, MisspeltAttributeIsReported) {
   test::CaseText t;
   t.constants_extra = "\n<rhopgradient valeu=\"2\"/>";
   const std::string xml = t.str();
-  expect_error(xml, line_of(xml, "<rhopgradient"), "attribute 'valeu' of <rhopgradient> is not supported");
+  expect_error(xml, line_of(xml, "<rhopgradient"),
+               "attribute 'valeu' of <rhopgradient> is not supported");
 }
 
 TEST(CaseErrors, CourantNumberAboveOne) {
@@ -175,7 +177,8 @@ TEST(CaseErrors, CourantNumberAboveOne) {
 
 TEST(CaseErrors, BothStopCriteria) {
   test::CaseText t;
-  t.parameters += R"(<parameter key="PartsOutMax" value="1"/><parameter key="MinFluidStop" value="0.1"/>)";
+  t.parameters +=
+      R"(<parameter key="PartsOutMax" value="1"/><parameter key="MinFluidStop" value="0.1"/>)";
   expect_error(t.str(), 0, "keep one");
 }
 
@@ -197,10 +200,12 @@ TEST(CaseErrors, SlipModeNeedsMdbcAndNotTheNoPenetrationCondition) {
   free.parameters += R"(<parameter key="NoPenetration" value="1"/>)";
   expect_error(free.str(), 0, "use NoPenetration with SlipMode 1, or SlipMode 2 or 3 without it");
   test::CaseText three;
-  three.parameters += R"(<parameter key="Boundary" value="2"/><parameter key="SlipMode" value="3"/>)";
+  three.parameters +=
+      R"(<parameter key="Boundary" value="2"/><parameter key="SlipMode" value="3"/>)";
   EXPECT_EQ(read_case(XmlDoc::parse(three.str(), "case.xml")).parameters.slip_mode, 3);
   test::CaseText four;
-  four.parameters += R"(<parameter key="Boundary" value="2"/><parameter key="SlipMode" value="4"/>)";
+  four.parameters +=
+      R"(<parameter key="Boundary" value="2"/><parameter key="SlipMode" value="4"/>)";
   EXPECT_THROW(read_case(XmlDoc::parse(four.str(), "case.xml")), InputError);
 }
 

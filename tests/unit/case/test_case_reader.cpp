@@ -8,7 +8,9 @@
 namespace sph {
 namespace {
 
-CaseDef read_text(const std::string& xml) { return read_case(XmlDoc::parse(xml, "test.xml")); }
+CaseDef read_text(const std::string& xml) {
+  return read_case(XmlDoc::parse(xml, "test.xml"));
+}
 
 TEST(CaseReader, ReadsConstantsAndLattice) {
   test::CaseText t;
@@ -36,7 +38,8 @@ TEST(CaseReader, ThreeDimensionalWhenYHasExtent) {
 
 TEST(CaseReader, ReadsParametersWithDefaults) {
   test::CaseText t;
-  t.parameters = R"(<parameter key="StepAlgorithm" value="1"/><parameter key="VerletSteps" value="30"/>
+  t.parameters =
+      R"(<parameter key="StepAlgorithm" value="1"/><parameter key="VerletSteps" value="30"/>
     <parameter key="Kernel" value="1"/><parameter key="Visco" value="0.1"/>
     <parameter key="DensityDT" value="2"/><parameter key="TimeMax" value="1.6"/>
     <parameter key="TimeOut" value="0.01"/><parameter key="MinFluidStop" value="0.25"/>
@@ -85,7 +88,8 @@ TEST(CaseReader, MotionObjectsMarkMovingBoundaries) {
 TEST(CaseReader, CommentedOutElementsAndTextAreSkipped) {
   test::CaseText t;
   t.constants_extra = R"(<_unknownthing value="1"/>)";
-  t.parameters = R"(<parameter key="TimeMax" value="1"/> % a note between elements, as in DualSPHysics examples
+  t.parameters =
+      R"(<parameter key="TimeMax" value="1"/> % a note between elements, as in DualSPHysics examples
                     <parameter key="TimeOut" value="0.1"/><_parameter key="Nonsense" value="x"/>)";
   EXPECT_NO_THROW(read_text(t.str()));
 }

@@ -15,7 +15,8 @@ namespace {
 
 TEST(Constants, TwoDimensionalDamBreakAsGenCase) {
   // dp 0.01, coefh 1, fluid z from 0 to 1.99 above... GenCase reports for its 2D dam break
-  // (fluid z 0.01..2.00): depth 1.99, speedsystem 4.41836, cs 88.3672, B 1115537.1429, h 0.014142135624.
+  // (fluid z 0.01..2.00): depth 1.99, speedsystem 4.41836, cs 88.3672, B 1115537.1429, h
+  // 0.014142135624.
   const CaseDef c = read_case(XmlDoc::parse(test::CaseText{}.str(), "t.xml"));
   const ResolvedConstants r = resolve_constants(c, {true, 2.00, 0.01});
   EXPECT_NEAR(r.hswl, 1.99, 1e-12);
@@ -48,16 +49,19 @@ TEST(Constants, SpeedOfSoundHasAFloorOfTenShallowWaterSpeeds) {
   std::string c = t.constants;
   c.replace(c.find(R"(<coefsound value="20"/>)"), 23, R"(<coefsound value="5"/>)");
   t.constants = c;
-  const ResolvedConstants r = resolve_constants(read_case(XmlDoc::parse(t.str(), "t.xml")), {true, 1.0, 0.0});
+  const ResolvedConstants r =
+      resolve_constants(read_case(XmlDoc::parse(t.str(), "t.xml")), {true, 1.0, 0.0});
   EXPECT_NEAR(r.cs, 10 * std::sqrt(9.81), 1e-12);  // max(5 sqrt(g), 10 sqrt(g))
 }
 
 TEST(Constants, GivenValuesAreKept) {
   test::CaseText t;
-  t.constants = R"(<gravity x="0" y="0" z="-9.81"/><rhop0 value="1025"/><hswl value="0.5" auto="false"/>)"
-                R"(<gamma value="7"/><coefsound value="10"/><speedsound value="40" auto="false"/>)"
-                R"(<coefh value="1.2"/><cflnumber value="0.2"/>)";
-  const ResolvedConstants r = resolve_constants(read_case(XmlDoc::parse(t.str(), "t.xml")), {true, 3.0, 0.0});
+  t.constants =
+      R"(<gravity x="0" y="0" z="-9.81"/><rhop0 value="1025"/><hswl value="0.5" auto="false"/>)"
+      R"(<gamma value="7"/><coefsound value="10"/><speedsound value="40" auto="false"/>)"
+      R"(<coefh value="1.2"/><cflnumber value="0.2"/>)";
+  const ResolvedConstants r =
+      resolve_constants(read_case(XmlDoc::parse(t.str(), "t.xml")), {true, 3.0, 0.0});
   EXPECT_DOUBLE_EQ(r.hswl, 0.5);
   EXPECT_DOUBLE_EQ(r.cs, 40);
   EXPECT_DOUBLE_EQ(r.b, 40.0 * 40.0 * 1025 / 7);

@@ -11,7 +11,9 @@
 namespace sph {
 namespace {
 
-std::uintptr_t address(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
+std::uintptr_t address(const void* p) {
+  return reinterpret_cast<std::uintptr_t>(p);
+}
 
 TEST(ScratchArena, ArraysOfOneScopeAreAlignedAndDisjoint) {
   ScratchArena arena;

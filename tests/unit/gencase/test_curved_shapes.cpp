@@ -29,45 +29,55 @@ std::uint64_t ball_nodes(long r2, bool three_d) {
 
 TEST(CurvedShapes, SolidSphereTakesTheNodesInside) {
   auto t = test::cube_domain();
-  t.mainlist = R"(<setmkfluid mk="0"/><drawsphere radius="0.1"><point x="0" y="0" z="0"/></drawsphere>)";
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawsphere radius="0.1"><point x="0" y="0" z="0"/></drawsphere>)";
   EXPECT_EQ(draw(t).fluid(), ball_nodes(100, true));
 }
 
 TEST(CurvedShapes, SphereInATwoDimensionalCaseIsADisc) {
   CaseText t;
-  t.mainlist = R"(<setmkfluid mk="0"/><drawsphere radius="0.2"><point x="1" y="0" z="1"/></drawsphere>)";
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawsphere radius="0.2"><point x="1" y="0" z="1"/></drawsphere>)";
   EXPECT_EQ(draw(t).fluid(), ball_nodes(400, false));  // Gauss's circle count for r = 20
 }
 
 TEST(CurvedShapes, SolidCylinderIsDiscTimesLength) {
   auto t = test::cube_domain();
-  t.mainlist = R"(<setmkfluid mk="0"/><drawcylinder radius="0.08"><point x="0" y="0" z="0"/><point x="0" y="0" z="0.2"/></drawcylinder>)";
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawcylinder radius="0.08"><point x="0" y="0" z="0"/><point x="0" y="0" z="0.2"/></drawcylinder>)";
   EXPECT_EQ(draw(t).fluid(), ball_nodes(64, false) * 21u);
 }
 
 TEST(CurvedShapes, CylinderAlongXMatchesCylinderAlongZ) {
   auto t = test::cube_domain();
-  t.mainlist = R"(<setmkfluid mk="0"/><drawcylinder radius="0.08"><point x="-0.1" y="0" z="0"/><point x="0.1" y="0" z="0"/></drawcylinder>)";
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawcylinder radius="0.08"><point x="-0.1" y="0" z="0"/><point x="0.1" y="0" z="0"/></drawcylinder>)";
   EXPECT_EQ(draw(t).fluid(), ball_nodes(64, false) * 21u);
 }
 
 TEST(CurvedShapes, SphereFaceIsAShellOfOneDp) {
   // The nodes within dp/2 of the surface: about the shell volume 4 pi (R^2 + 1/12) in dp units.
   auto t = test::cube_domain();
-  t.mainlist = R"(<setmkbound mk="0"/><setdrawmode mode="face"/><drawsphere radius="0.2"><point x="0" y="0" z="0"/></drawsphere>)";
+  t.mainlist =
+      R"(<setmkbound mk="0"/><setdrawmode mode="face"/><drawsphere radius="0.2"><point x="0" y="0" z="0"/></drawsphere>)";
   const double expected = 4 * std::numbers::pi * (400 + 1.0 / 12);
   EXPECT_NEAR(static_cast<double>(draw(t).bound()), expected, 0.02 * expected);
 }
 
 TEST(CurvedShapes, CylinderMaskDropsTheCovers) {
   auto t = test::cube_domain();
-  const std::string body = R"(<point x="0" y="0" z="0"/><point x="0" y="0" z="0.2"/></drawcylinder>)";
-  t.mainlist = R"(<setmkbound mk="0"/><setdrawmode mode="face"/><drawcylinder radius="0.1">)" + body;
+  const std::string body =
+      R"(<point x="0" y="0" z="0"/><point x="0" y="0" z="0.2"/></drawcylinder>)";
+  t.mainlist =
+      R"(<setmkbound mk="0"/><setdrawmode mode="face"/><drawcylinder radius="0.1">)" + body;
   const auto all = draw(t).bound();
-  t.mainlist = R"(<setmkbound mk="0"/><setdrawmode mode="face"/><drawcylinder radius="0.1" mask="1 | 2">)" + body;
+  t.mainlist =
+      R"(<setmkbound mk="0"/><setdrawmode mode="face"/><drawcylinder radius="0.1" mask="1 | 2">)" +
+      body;
   const auto tube = draw(t).bound();
   // Each cover is a disc of about pi r^2 / dp^2 = 314 nodes.
-  EXPECT_NEAR(static_cast<double>(all - tube), 2 * std::numbers::pi * 100, 0.1 * 2 * std::numbers::pi * 100);
+  EXPECT_NEAR(static_cast<double>(all - tube), 2 * std::numbers::pi * 100,
+              0.1 * 2 * std::numbers::pi * 100);
 }
 
 class StlFill : public ::testing::Test {
@@ -99,7 +109,8 @@ TEST_F(StlFill, TransformedCubeMesh) {
   gencase::BoxShape box{{-0.045, -0.045, -0.045}, {0.1, 0.1, 0.1}, true, 0};
   write_mesh("cube.stl", gencase::box_surface(pen, box, 0));
   auto t = test::cube_domain();
-  t.mainlist = R"(<setmkfluid mk="0"/><drawfilestl file="cube.stl" autofill="true"><drawscale x="3" y="3" z="3"/><drawmove x="0.2" y="0" z="0"/></drawfilestl>)";
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawfilestl file="cube.stl" autofill="true"><drawscale x="3" y="3" z="3"/><drawmove x="0.2" y="0" z="0"/></drawfilestl>)";
   const auto d = draw(t, dir_ + "/case.xml");
   // Scaled by 3 about the origin (-0.135 .. 0.165), then moved: 30 nodes each way.
   EXPECT_EQ(d.fluid(), 27000u);

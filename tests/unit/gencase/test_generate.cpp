@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 
 test::CaseText dam_break_2d() {
   test::CaseText t;
-  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="2"/></drawbox>
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="2"/></drawbox>
     <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right</boxfill><point x="0" y="-1" z="0"/><size x="4" y="2" z="3"/></drawbox>
     <shapeout file="Tank"/>)";
   return t;
@@ -81,7 +82,8 @@ TEST(Generate, HydrostaticDensityInTheWaterColumn) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     if (a.type[i] == 3 && std::abs(a.pos[3 * i + 2] - 0.01) < 1e-9) bottom_rho = a.rho[i];
   }
-  EXPECT_NEAR(b * (std::pow(bottom_rho / 1000, 7) - 1), 1000 * 9.81 * 1.995, 0.01 * 1000 * 9.81 * 1.995);
+  EXPECT_NEAR(b * (std::pow(bottom_rho / 1000, 7) - 1), 1000 * 9.81 * 1.995,
+              0.01 * 1000 * 9.81 * 1.995);
 }
 
 TEST(Generate, ConstantDensityWhenAsked) {
@@ -97,7 +99,8 @@ TEST(Generate, SameParticlesForOneAndTwoThreads) {
   t.pointmin = R"(x="-0.05" y="-0.05" z="-0.05")";
   t.pointmax = R"(x="0.6" y="0.4" z="0.5")";
   t.dp = "0.01";
-  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0"/><size x="0.3" y="0.3" z="0.2"/></drawbox>
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0"/><size x="0.3" y="0.3" z="0.2"/></drawbox>
     <setmkfluid mk="1"/><drawsphere radius="0.07"><point x="0.4" y="0.2" z="0.3"/></drawsphere>
     <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0"/><size x="0.55" y="0.35" z="0.45"/></drawbox>)";
   const int before = omp_get_max_threads();
@@ -129,25 +132,29 @@ void expect_rejected(const test::CaseText& t, const std::string& words) {
 
 TEST(Generate, ShapeOutsideTheDomainIsAnError) {
   auto t = dam_break_2d();
-  t.mainlist += R"(<setmkbound mk="1"/><drawbox><boxfill>solid</boxfill><point x="10" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
+  t.mainlist +=
+      R"(<setmkbound mk="1"/><drawbox><boxfill>solid</boxfill><point x="10" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
   expect_rejected(t, "outside the domain");
 }
 
 TEST(Generate, FluidShapeWithoutParticlesIsAnError) {
   auto t = dam_break_2d();
-  t.mainlist += R"(<setmkfluid mk="1"/><drawsphere radius="0.001"><point x="2.005" y="0" z="1.005"/></drawsphere>)";
+  t.mainlist +=
+      R"(<setmkfluid mk="1"/><drawsphere radius="0.001"><point x="2.005" y="0" z="1.005"/></drawsphere>)";
   expect_rejected(t, "takes no lattice node");
 }
 
 TEST(Generate, CaseWithoutFluidIsAnError) {
   test::CaseText t;
-  t.mainlist = R"(<setmkbound mk="0"/><drawbox><boxfill>bottom</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
+  t.mainlist =
+      R"(<setmkbound mk="0"/><drawbox><boxfill>bottom</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
   expect_rejected(t, "no fluid particles");
 }
 
 TEST(Generate, DrawingWithoutMkIsAnError) {
   test::CaseText t;
-  t.mainlist = R"(<drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
+  t.mainlist =
+      R"(<drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
   expect_rejected(t, "nothing selected to draw with");
 }
 
@@ -165,7 +172,8 @@ TEST(Generate, KnownButUnbuiltCommandIsNotSupportedYet) {
 
 TEST(Generate, MisspeltCommandAttributeIsReported) {
   test::CaseText t;
-  t.mainlist = R"(<setmkfluid mk="0"/><drawcylinder radius="0.1" msk="1"><point x="0" y="0" z="0"/><point x="0" y="0" z="1"/></drawcylinder>)";
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawcylinder radius="0.1" msk="1"><point x="0" y="0" z="0"/><point x="0" y="0" z="1"/></drawcylinder>)";
   expect_rejected(t, "attribute 'msk' of <drawcylinder> is not supported");
 }
 
@@ -177,7 +185,8 @@ TEST(Generate, MkOutOfRange) {
 
 TEST(Generate, UnreadableStlIsAnError) {
   const std::string dir = test::fresh_dir("generate_badstl");
-  test::write_text(dir + "/garbage.stl", "solid x\n facet normal 0 0 1\n outer loop\n vertex 1 2\n");
+  test::write_text(dir + "/garbage.stl",
+                   "solid x\n facet normal 0 0 1\n outer loop\n vertex 1 2\n");
   test::CaseText t;
   t.mainlist = R"(<setmkfluid mk="0"/><drawfilestl file="garbage.stl" autofill="true"/>)";
   const std::string xml = test::write_text(dir + "/bad_Def.xml", t.str());

@@ -23,7 +23,8 @@ test::CaseText tank_2d() {
   t.dp = "0.02";
   t.pointmin = R"(x="-0.2" y="0" z="-0.2")";
   t.pointmax = R"(x="1.2" y="0" z="1.2")";
-  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="0.4"/></drawbox>
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="1" y="2" z="0.4"/></drawbox>
     <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right</boxfill><layers vdp="0,1,2"/><point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)";
   t.parameters += kMdbc;
   return t;
@@ -33,7 +34,8 @@ test::CaseText tank_2d() {
 std::array<double, 3> normal_at(const ParticleArrays& a, double dp, double x, double y, double z) {
   for (std::size_t r = 0; r < a.size(); ++r) {
     if (a.type[r] == 3) continue;
-    if (std::abs(a.pos[3 * r] - x) < 1e-9 && std::abs(a.pos[3 * r + 1] - y) < 1e-9 && std::abs(a.pos[3 * r + 2] - z) < 1e-9)
+    if (std::abs(a.pos[3 * r] - x) < 1e-9 && std::abs(a.pos[3 * r + 1] - y) < 1e-9 &&
+        std::abs(a.pos[3 * r + 2] - z) < 1e-9)
       return {a.normal[3 * r] / dp, a.normal[3 * r + 1] / dp, a.normal[3 * r + 2] / dp};
   }
   ADD_FAILURE() << "no boundary particle at " << x << " " << y << " " << z;
@@ -48,7 +50,8 @@ void expect_normal(const std::array<double, 3>& n, double x, double y, double z)
 
 TEST(Normals, FlatWallsGiveTwiceTheDistanceToTheSurfaceAndCornersPointToTheCorner) {
   const std::string dir = test::fresh_dir("normals_2d");
-  const auto r = gencase::generate_case(test::write_text(dir + "/t_Def.xml", tank_2d().str()), dir + "/run");
+  const auto r =
+      gencase::generate_case(test::write_text(dir + "/t_Def.xml", tank_2d().str()), dir + "/run");
   EXPECT_TRUE(r.mdbc);
   EXPECT_TRUE(std::filesystem::exists(dir + "/run/geometry/Normals.vtp"));  // for ParaView
   const ParticleArrays a = read_particle_file(dir + "/run/initial.h5");
@@ -71,13 +74,15 @@ TEST(Normals, FlatWallsGiveTwiceTheDistanceToTheSurfaceAndCornersPointToTheCorne
   // Fluid rows carry zero.
   for (std::size_t k = 0; k < a.size(); ++k) {
     if (a.type[k] == 3) {
-      ASSERT_EQ(a.normal[3 * k] * a.normal[3 * k] + a.normal[3 * k + 2] * a.normal[3 * k + 2], 0.0f);
+      ASSERT_EQ(a.normal[3 * k] * a.normal[3 * k] + a.normal[3 * k + 2] * a.normal[3 * k + 2],
+                0.0f);
     }
   }
   // Without Boundary 2 there are no normals.
   test::CaseText dbc = tank_2d();
   dbc.parameters.erase(dbc.parameters.find(kMdbc));
-  const auto r2 = gencase::generate_case(test::write_text(dir + "/d_Def.xml", dbc.str()), dir + "/dbc");
+  const auto r2 =
+      gencase::generate_case(test::write_text(dir + "/d_Def.xml", dbc.str()), dir + "/dbc");
   EXPECT_FALSE(r2.mdbc);
   EXPECT_TRUE(read_particle_file(dir + "/dbc/initial.h5").normal.empty());
 }
@@ -89,15 +94,18 @@ TEST(Normals, WallsThinnerThanTheKernelSupportAreCounted) {
   // the next layer at the walls' tops with air beside them; a one-layer tank lacks them all
   // along, and gencase warns for it.
   const std::string dir = test::fresh_dir("normals_thin");
-  const auto thick = gencase::generate_case(test::write_text(dir + "/t_Def.xml", tank_2d().str()), dir + "/thick");
+  const auto thick =
+      gencase::generate_case(test::write_text(dir + "/t_Def.xml", tank_2d().str()), dir + "/thick");
   EXPECT_EQ(thick.normals.layers_needed, 2);
   EXPECT_EQ(thick.normals.thin_wall, 2u);
   test::CaseText one = tank_2d();
   one.mainlist.erase(one.mainlist.find(R"(<layers vdp="0,1,2"/>)"), 21);
-  const auto thin = gencase::generate_case(test::write_text(dir + "/o_Def.xml", one.str()), dir + "/thin");
+  const auto thin =
+      gencase::generate_case(test::write_text(dir + "/o_Def.xml", one.str()), dir + "/thin");
   EXPECT_GT(thin.normals.thin_wall, 100u);  // the floor and both walls
   bool warned = false;
-  for (const std::string& w : thin.warnings) warned = warned || w.find("fewer than 2 boundary layers") != std::string::npos;
+  for (const std::string& w : thin.warnings)
+    warned = warned || w.find("fewer than 2 boundary layers") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -113,10 +121,13 @@ test::CaseText flume_2d(const char* foot, bool before_bed) {
       R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0.02" y="-1" z="0"/><size x="0.98" y="2" z="0.3"/></drawbox>)";
   const std::string bed =
       R"(<setmkbound mk="0"/><drawbox><boxfill>bottom | right</boxfill><layers vdp="0,1,2"/><point x="-0.3" y="-1" z="0"/><size x="1.3" y="2" z="0.6"/></drawbox>)";
-  const std::string piston = std::string(R"(<setmkbound mk="10"/><drawbox><boxfill>solid</boxfill><point x="-0.04" y="-1" z=")") +
-                             foot + R"("/><size x="0.04" y="2" z="0.58"/></drawbox>)";
+  const std::string piston =
+      std::string(
+          R"(<setmkbound mk="10"/><drawbox><boxfill>solid</boxfill><point x="-0.04" y="-1" z=")") +
+      foot + R"("/><size x="0.04" y="2" z="0.58"/></drawbox>)";
   t.mainlist = before_bed ? water + piston + bed : water + bed + piston;
-  t.casedef_extra = R"(<motion><objreal ref="10"><begin mov="1" start="0"/><mvrect id="1" duration="1"><vel x="0.1" y="0" z="0"/></mvrect></objreal></motion>)";
+  t.casedef_extra =
+      R"(<motion><objreal ref="10"><begin mov="1" start="0"/><mvrect id="1" duration="1"><vel x="0.1" y="0" z="0"/></mvrect></objreal></motion>)";
   t.parameters += kMdbc;
   return t;
 }
@@ -124,10 +135,11 @@ test::CaseText flume_2d(const char* foot, bool before_bed) {
 TEST(Normals, ASlotBetweenAMovingBodyAndTheBedIsFound) {
   // A piston drawn 0.02 m above the bed (its foot at z = 0.02, the bed's top row at 0) leaves
   // the row z = 0.01 open to the water under it: one node wide, between mkbound 10 (moving) and
-  // mkbound 0, the first node at the piston's back x = -0.04: the five nodes under it, nowhere else.
-  // The same piston drawn before the bed from z = 0 stands on the bed's top row with no slot.
+  // mkbound 0, the first node at the piston's back x = -0.04: the five nodes under it, nowhere
+  // else. The same piston drawn before the bed from z = 0 stands on the bed's top row with no slot.
   const std::string dir = test::fresh_dir("normals_slot");
-  const auto slot = gencase::generate_case(test::write_text(dir + "/s_Def.xml", flume_2d("0.02", false).str()), dir + "/slot");
+  const auto slot = gencase::generate_case(
+      test::write_text(dir + "/s_Def.xml", flume_2d("0.02", false).str()), dir + "/slot");
   EXPECT_EQ(slot.normals.moving_slot_nodes, 5u);
   EXPECT_EQ(slot.normals.slot_width, 1);
   EXPECT_EQ(slot.normals.slot_mkbound[0], 10);
@@ -142,13 +154,17 @@ TEST(Normals, ASlotBetweenAMovingBodyAndTheBedIsFound) {
   EXPECT_TRUE(warned);
   // Three rows open under a foot at z = 0.04: still narrower than 2h (4.24 dp at coefh 1.5).
   test::CaseText high = flume_2d("0.04", false);
-  high.constants.replace(high.constants.find(R"(<coefh value="1.0"/>)"), 20, R"(<coefh value="1.5"/>)");
-  const auto wide = gencase::generate_case(test::write_text(dir + "/w_Def.xml", high.str()), dir + "/wide");
+  high.constants.replace(high.constants.find(R"(<coefh value="1.0"/>)"), 20,
+                         R"(<coefh value="1.5"/>)");
+  const auto wide =
+      gencase::generate_case(test::write_text(dir + "/w_Def.xml", high.str()), dir + "/wide");
   EXPECT_EQ(wide.normals.slot_width, 3);
   EXPECT_EQ(wide.normals.moving_slot_nodes, 15u);
-  const auto sealed = gencase::generate_case(test::write_text(dir + "/b_Def.xml", flume_2d("0", true).str()), dir + "/sealed");
+  const auto sealed = gencase::generate_case(
+      test::write_text(dir + "/b_Def.xml", flume_2d("0", true).str()), dir + "/sealed");
   EXPECT_EQ(sealed.normals.moving_slot_nodes, 0u);
-  for (const std::string& w : sealed.warnings) EXPECT_EQ(w.find("slots narrower"), std::string::npos) << w;
+  for (const std::string& w : sealed.warnings)
+    EXPECT_EQ(w.find("slots narrower"), std::string::npos) << w;
 }
 
 TEST(Normals, TheBedUnderAMovingBodyFacesTheWaterItWillMeet) {
@@ -159,10 +175,12 @@ TEST(Normals, TheBedUnderAMovingBodyFacesTheWaterItWillMeet) {
   // the bed once the piston has gone). The piston's own particles still see the bed as solid:
   // its front faces +x, its foot row gets no downward part.
   const std::string dir = test::fresh_dir("normals_under_piston");
-  gencase::generate_case(test::write_text(dir + "/p_Def.xml", flume_2d("0", true).str()), dir + "/run");
+  gencase::generate_case(test::write_text(dir + "/p_Def.xml", flume_2d("0", true).str()),
+                         dir + "/run");
   const ParticleArrays a = read_particle_file(dir + "/run/initial.h5");
   const double dp = 0.01;
-  for (double x : {-0.04, -0.03, -0.02, -0.01, 0.0, 0.01}) expect_normal(normal_at(a, dp, x, 0, 0), 0, 0, 1);
+  for (double x : {-0.04, -0.03, -0.02, -0.01, 0.0, 0.01})
+    expect_normal(normal_at(a, dp, x, 0, 0), 0, 0, 1);
   expect_normal(normal_at(a, dp, -0.02, 0, -0.01), 0, 0, 3);
   expect_normal(normal_at(a, dp, 0.0, 0, 0.01), 1, 0, 0);
   expect_normal(normal_at(a, dp, 0.0, 0, 0.2), 1, 0, 0);
@@ -178,16 +196,18 @@ TEST(Normals, AClosedObstacleFacesOutwardsAndItsInsideIsDry) {
   t.dp = "0.05";
   t.pointmin = R"(x="-0.5" y="-0.5" z="-0.5")";
   t.pointmax = R"(x="1.5" y="1.5" z="1.5")";
-  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0"/><size x="1" y="1" z="0.3"/></drawbox>
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="0" z="0"/><size x="1" y="1" z="0.3"/></drawbox>
     <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right | front | back</boxfill><point x="0" y="0" z="0"/><size x="1" y="1" z="0.6"/></drawbox>
     <setmkvoid/><drawbox><boxfill>solid</boxfill><point x="0.4" y="0.4" z="0"/><size x="0.2" y="0.2" z="0.4"/></drawbox>
     <setmkbound mk="1"/><drawbox><boxfill>top | left | right | front | back</boxfill><point x="0.4" y="0.4" z="0"/><size x="0.2" y="0.2" z="0.4"/></drawbox>)";
   t.parameters += kMdbc;
   const std::string dir = test::fresh_dir("normals_3d");
-  const auto r = gencase::generate_case(test::write_text(dir + "/t_Def.xml", t.str()), dir + "/run");
+  const auto r =
+      gencase::generate_case(test::write_text(dir + "/t_Def.xml", t.str()), dir + "/run");
   const ParticleArrays a = read_particle_file(dir + "/run/initial.h5");
   const double dp = 0.05;
-  expect_normal(normal_at(a, dp, 0.4, 0.5, 0.2), -1, 0, 0);   // column face x = 0.4: towards -x
+  expect_normal(normal_at(a, dp, 0.4, 0.5, 0.2), -1, 0, 0);  // column face x = 0.4: towards -x
   expect_normal(normal_at(a, dp, 0.6, 0.5, 0.2), 1, 0, 0);
   expect_normal(normal_at(a, dp, 0.5, 0.6, 0.2), 0, 1, 0);
   expect_normal(normal_at(a, dp, 0.5, 0.5, 0.4), 0, 0, 1);    // its top

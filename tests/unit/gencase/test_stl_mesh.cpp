@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -12,7 +13,6 @@
 #include <map>
 #include <random>
 #include <sstream>
-#include <unistd.h>
 #include <string>
 #include <thread>
 #include <vector>

@@ -226,8 +226,8 @@ TEST(ObjectMotion, MoveTurnsTheNormalsOfMovingRowsWithTheBody) {
   EXPECT_NEAR(normal[2], expected.z, 1e-8);
   EXPECT_NEAR(std::hypot(normal[0], normal[2]), 0.02, 1e-8);
   EXPECT_GT(std::abs(normal[2]), 0.019);  // it did turn by about 90 degrees
-  EXPECT_EQ(normal[5], 0.03f);           // translation only
-  EXPECT_EQ(normal[6], 0.02f);           // a fixed row
+  EXPECT_EQ(normal[5], 0.03f);            // translation only
+  EXPECT_EQ(normal[6], 0.02f);            // a fixed row
 }
 
 TEST(ObjectMotion, RelativeMoveKeepsTheVelocitysDifferenceFromTheBodys) {
@@ -256,7 +256,8 @@ TEST(ObjectMotion, RelativeMoveKeepsTheVelocitysDifferenceFromTheBodys) {
     const Vec3 dv = m.velocity(mkbound, t1, p1) - m.velocity(mkbound, t0, p0);
     EXPECT_NEAR(vel[3 * row], start[3 * row] + dv.x, 1e-6) << "row " << row;
     EXPECT_NEAR(vel[3 * row + 2], start[3 * row + 2] + dv.z, 1e-6) << "row " << row;
-    EXPECT_GT(std::abs(dv.x) + std::abs(dv.z), 0.5) << "row " << row;  // the body's velocity changed
+    EXPECT_GT(std::abs(dv.x) + std::abs(dv.z), 0.5)
+        << "row " << row;  // the body's velocity changed
   }
   EXPECT_NEAR(vel[0] - plain_vel[0], start[0] - m.velocity(1, t0, {0, 0, 1}).x, 1e-6);
   EXPECT_EQ(vel[6], start[6]);  // a fixed row

@@ -82,24 +82,31 @@ TEST(SecondOrder, MadsenLimits) {
 double flap_second_order_closed_form(double height, double k, double d) {
   const double kd = k * d, w = std::sqrt(kG * k * std::tanh(kd)), k2 = wave_number(2 * w, d, kG);
   const double a = height / 2, amp_u = kG * a * k / w, x1 = a / flap_transfer(k, d, 0);
-  const auto j = [&](double g) { return d * std::sinh(g * d) / g - (std::cosh(g * d) - 1) / (g * g); };
+  const auto j = [&](double g) {
+    return d * std::sinh(g * d) / g - (std::cosh(g * d) - 1) / (g * g);
+  };
   const double f2 = j(k2) / d;
-  const double sinh_cosh = 0.5 * ((std::cosh((k + k2) * d) - 1) / (k + k2) + (std::cosh((k - k2) * d) - 1) / (k - k2));
+  const double sinh_cosh =
+      0.5 * ((std::cosh((k + k2) * d) - 1) / (k + k2) + (std::cosh((k - k2) * d) - 1) / (k - k2));
   const double s_cosh_cosh = 0.5 * (j(k + k2) + j(k - k2));
   const double p = (sinh_cosh + k * s_cosh_cosh) / (d * std::cosh(kd));
-  const double q = 0.5 * (std::sinh((2 * k + k2) * d) / (2 * k + k2) + std::sinh((2 * k - k2) * d) / (2 * k - k2));
-  return (0.75 * w * k * a * a * q / std::pow(std::sinh(kd), 4) - 0.5 * amp_u * x1 * p) / (2 * w * f2);
+  const double q = 0.5 * (std::sinh((2 * k + k2) * d) / (2 * k + k2) +
+                          std::sinh((2 * k - k2) * d) / (2 * k - k2));
+  return (0.75 * w * k * a * a * q / std::pow(std::sinh(kd), 4) - 0.5 * amp_u * x1 * p) /
+         (2 * w * f2);
 }
 
 TEST(SecondOrder, FlapStrokeAgainstItsClosedForm) {
   for (const double kd : {0.3, 0.8, 1.5, 3.0, 5.0, 30.0, 100.0}) {
     const double d = 0.6, k = kd / d;
     const double closed = flap_second_order_closed_form(0.04, k, d);
-    EXPECT_NEAR(flap_second_order_amplitude(0.04, k, d, 0, kG), closed, 1e-10 * std::abs(closed)) << "kd " << kd;
+    EXPECT_NEAR(flap_second_order_amplitude(0.04, k, d, 0, kG), closed, 1e-10 * std::abs(closed))
+        << "kd " << kd;
   }
   // Hinge 1 mm either side of the bottom: the same stroke (the profile changes continuously).
   const double k = 1.2 / 0.6;
-  EXPECT_NEAR(flap_second_order_amplitude(0.04, k, 0.6, 1e-3, kG), flap_second_order_amplitude(0.04, k, 0.6, -1e-3, kG),
+  EXPECT_NEAR(flap_second_order_amplitude(0.04, k, 0.6, 1e-3, kG),
+              flap_second_order_amplitude(0.04, k, 0.6, -1e-3, kG),
               1e-2 * std::abs(flap_second_order_amplitude(0.04, k, 0.6, 0, kG)));
   // Deep water, where the plain formulas overflow (kd > 140): the limit X2 = -(ka/5) X1, the
   // bound term gone and the flap's profile 1 over the wave's depth (the projections reduce to
@@ -123,7 +130,8 @@ TEST(SecondOrder, FlapTheoryOnAPistonProfileIsMadsensInShallowWater) {
     const double flap = flap_second_order_amplitude(h, kd / d, d, 1e7 * d, kG);
     const double madsen = madsen_second_order_amplitude(h, kd / d, d);
     const double difference = std::abs(flap / madsen - 1);
-    EXPECT_LT(difference, 0.01 * std::pow(kd / 0.2, 4) * 2) << "kd " << kd;  // 2x the measured ~6e-4 (kd/0.2)^4
+    EXPECT_LT(difference, 0.01 * std::pow(kd / 0.2, 4) * 2)
+        << "kd " << kd;  // 2x the measured ~6e-4 (kd/0.2)^4
     if (previous > 0) {
       EXPECT_NEAR(previous / difference, 16, 2) << "kd " << kd;
     }
@@ -167,7 +175,8 @@ TEST(SecondOrder, CompleteFlapStrokeAgreesWithAnIndependentSolution) {
     const double k = wave_number(2 * kPi / c.period, d, kG);
     const HarmonicStroke s = flap_second_order_stroke(0.05, k, d, c.hinge, kG, 200);
     // The two quadratures agree to the 4 digits printed: 1e-3 of the amplitude, 0.05 deg.
-    EXPECT_NEAR(1e3 * s.amplitude, c.amplitude_mm, 1e-3 * c.amplitude_mm) << "T " << c.period << " l " << c.hinge;
+    EXPECT_NEAR(1e3 * s.amplitude, c.amplitude_mm, 1e-3 * c.amplitude_mm)
+        << "T " << c.period << " l " << c.hinge;
     const double phase = std::remainder(s.phase * 180 / kPi - c.phase_deg, 360.0);
     EXPECT_NEAR(phase, 0, 0.05) << "T " << c.period << " l " << c.hinge;
   }

@@ -92,7 +92,8 @@ TEST(Wavemaker, SecondOrderFlapAddsItsHarmonic) {
   EXPECT_NEAR(p.elevation(1.0, t), 0.02 * std::cos(th - k) + eta2 * std::cos(2 * (th - k)), 1e-15);
   // The run is told what the correction leaves out and how it measured.
   bool warned = false;
-  for (const std::string& w : m.warnings()) warned |= w.find("waveorder 2 on a flap") != std::string::npos;
+  for (const std::string& w : m.warnings())
+    warned |= w.find("waveorder 2 on a flap") != std::string::npos;
   EXPECT_TRUE(warned);
 }
 
@@ -107,7 +108,8 @@ TEST(Wavemaker, AFlapUnderMdbcAsksForTheNoPenetrationCondition) {
     const XmlDoc doc = XmlDoc::parse(xml, "case.xml");
     const MotionSet m = MotionSet::read(doc, read_case(doc), {});
     int n = 0;
-    for (const std::string& w : m.warnings()) n += w.find("NoPenetration") != std::string::npos ? 1 : 0;
+    for (const std::string& w : m.warnings())
+      n += w.find("NoPenetration") != std::string::npos ? 1 : 0;
     return n;
   };
   const std::string mdbc = R"(<parameter key="Boundary" value="2"/>)";

@@ -166,13 +166,12 @@ INSTANTIATE_TEST_SUITE_P(
                       SearchCase{2, 1.0, 0.125, 0.125},
                       SearchCase{3, 1.03, 0.125, 0.125},  // partial last cell
                       SearchCase{2, 1.03, 0.125, 0.125},
-                      SearchCase{3, 1.0, 0.1, 0.09},     // radius below the cell size
-                      SearchCase{2, 0.6, 0.07, 0.07},    // box smaller than the particles
-                      SearchCase{3, 0.0, 0.125, 0.125},  // one cell holds everything
-                      SearchCase{3, 1.0, 0.5, 0.5},      // 2 cells per axis
+                      SearchCase{3, 1.0, 0.1, 0.09},         // radius below the cell size
+                      SearchCase{2, 0.6, 0.07, 0.07},        // box smaller than the particles
+                      SearchCase{3, 0.0, 0.125, 0.125},      // one cell holds everything
+                      SearchCase{3, 1.0, 0.5, 0.5},          // 2 cells per axis
                       SearchCase{3, 1.0, 0.0625, 0.125, 2},  // cells of half the radius
-                      SearchCase{2, 1.03, 0.0625, 0.125, 2},
-                      SearchCase{3, 0.6, 0.05, 0.09, 2}));
+                      SearchCase{2, 1.03, 0.0625, 0.125, 2}, SearchCase{3, 0.6, 0.05, 0.09, 2}));
 
 /// Checks that the sorted order is by (cell, id) and that the offsets delimit the cells.
 template <class List>

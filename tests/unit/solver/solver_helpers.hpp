@@ -20,10 +20,11 @@ inline CaseText column_case(double dp, double w, double hgt, const std::string& 
   t.pointmin = R"(x="-0.1" y="0" z="-0.1")";
   t.pointmax = R"(x="1.1" y="0" z="1.1")";
   char box[512];
-  std::snprintf(box, sizeof box,
-                R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="%g" y="2" z="%g"/></drawbox>
+  std::snprintf(
+      box, sizeof box,
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="%g" y="2" z="%g"/></drawbox>
 <setmkbound mk="0"/><drawbox><boxfill>bottom | left | right</boxfill>%s<point x="0" y="-1" z="0"/><size x="1" y="2" z="1"/></drawbox>)",
-                w, hgt, layers.empty() ? "" : ("<layers vdp=\"" + layers + "\"/>").c_str());
+      w, hgt, layers.empty() ? "" : ("<layers vdp=\"" + layers + "\"/>").c_str());
   t.mainlist = box;
   t.parameters = params;
   return t;

@@ -155,7 +155,8 @@ TEST(Compaction, StagesTheRecordsOfTheKeptNeighboursInOrder) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(-10.0f, 10.0f);
   std::vector<NeighbourRecord> rec(53);
-  for (auto& r : rec) r = NeighbourRecord{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};
+  for (auto& r : rec)
+    r = NeighbourRecord{u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng), u(rng)};
   NeighbourBuffer buf;
   for (std::size_t k = 0; k <= 41; ++k) {
     buf.reserve(k);

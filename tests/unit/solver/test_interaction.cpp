@@ -49,7 +49,9 @@ ParticleState two_particles(double dx, double dz, float vax, float vbx, float rh
 /// The pressure of the test, computed independently of the solver's evaluator.
 struct TestEos {
   double b, rho0;
-  float pressure(float rho) const { return static_cast<float>(b * (std::pow(rho / rho0, 7.0) - 1)); }
+  float pressure(float rho) const {
+    return static_cast<float>(b * (std::pow(rho / rho0, 7.0) - 1));
+  }
 };
 
 template <class Visc, class Diff>
@@ -91,8 +93,9 @@ TEST(Interaction, PressureAndArtificialViscosityOfOnePair) {
   ParticleState s = two_particles(r, 0, 1.0f, -1.0f, 1002, 1001);  // approaching
   const Derivatives d = run<ArtificialViscosity, NoDiffusion>(s, c);
   const double f = wendland_f(r);
-  const double pa = c.b * (std::pow(1002.0 / 1000, 7) - 1), pb = c.b * (std::pow(1001.0 / 1000, 7) - 1);
-  const double dx = -r;  // x_a - x_b
+  const double pa = c.b * (std::pow(1002.0 / 1000, 7) - 1),
+               pb = c.b * (std::pow(1001.0 / 1000, 7) - 1);
+  const double dx = -r;   // x_a - x_b
   const double dv = 2.0;  // v_a - v_b
   const double m = c.mass_fluid;
   // Pressure: -m (Pa + Pb)/(rho_a rho_b) F dx.
@@ -122,11 +125,13 @@ TEST(Interaction, LaminarViscosityOfOnePair) {
   c.gravity[2] = 0;
   c.visco = 1e-6f;
   const double r = 0.018;
-  ParticleState s = two_particles(r, 0, 0.5f, 0.1f, 1000, 1000);  // equal density: no pressure force
+  ParticleState s =
+      two_particles(r, 0, 0.5f, 0.1f, 1000, 1000);  // equal density: no pressure force
   const Derivatives d = run<LaminarViscosity, NoDiffusion>(s, c);
   const double f = wendland_f(r);
   // Lo & Shao: m 4 nu (r.gradW) / ((rho_a + rho_b)(r^2 + eta^2)) v_ab, r.gradW = F r^2.
-  const double expected = c.mass_fluid * 4 * 1e-6 * f * r * r / (2000.0 * (r * r + 0.01 * kH * kH)) * 0.4;
+  const double expected =
+      c.mass_fluid * 4 * 1e-6 * f * r * r / (2000.0 * (r * r + 0.01 * kH * kH)) * 0.4;
   EXPECT_NEAR(d.ace[0], expected, 1e-5 * std::abs(expected));
 }
 
@@ -141,7 +146,8 @@ PhysicsConstants sps_constants(double dp) {
 
 /// tau / rho of a particle whose only velocity gradient sum is the xz one, g_xz (hand
 /// computation of Dalrymple & Rogers's stress, in double): |S|^2 = g_xz^2, nu_t = (Cs dp)^2 |S|,
-/// div v = 0, so tau_xz / rho = nu_t g_xz / rho and every diagonal term is -(2/3) CI dp^2 |S|^2 / rho.
+/// div v = 0, so tau_xz / rho = nu_t g_xz / rho and every diagonal term is -(2/3) CI dp^2 |S|^2 /
+/// rho.
 struct ShearStress {
   double xz, diag;
 };
@@ -243,8 +249,8 @@ TEST(Interaction, FourtakasDiffusionVanishesInHydrostaticEquilibrium) {
   ParticleState s2 = two_particles(0, -dz, 0, 0, rho_a, rho_b);
   const Derivatives d = run<ArtificialViscosity, MolteniDiffusion>(s2, c);
   const double f = wendland_f(dz);
-  const double expected = 2 * 0.1 * kH * 30 * (rho_b - rho_a) * (-f * dz * dz) / (dz * dz + 0.01 * kH * kH) *
-                          c.mass_fluid / rho_b;
+  const double expected = 2 * 0.1 * kH * 30 * (rho_b - rho_a) * (-f * dz * dz) /
+                          (dz * dz + 0.01 * kH * kH) * c.mass_fluid / rho_b;
   EXPECT_GT(expected, 0);
   // rho is float: rho_b - rho_a = 0.218 carries up to ulp(1000) = 6e-5, 3e-4 of itself.
   EXPECT_NEAR(d.drho[0], expected, 3e-4 * expected);
@@ -277,8 +283,9 @@ TEST(Interaction, PairForcesConserveMomentum) {
   for (int i = 0; i < 20; ++i)
     for (int j = 0; j < 20; ++j)
       for (int k = 0; k < 20; ++k) {
-        s.pos.insert(s.pos.end(), {0.3 + i * dp + dp * 0.2 * u(rng), 0.3 + j * dp + dp * 0.2 * u(rng),
-                                   0.3 + k * dp + dp * 0.2 * u(rng)});
+        s.pos.insert(s.pos.end(),
+                     {0.3 + i * dp + dp * 0.2 * u(rng), 0.3 + j * dp + dp * 0.2 * u(rng),
+                      0.3 + k * dp + dp * 0.2 * u(rng)});
         s.vel.insert(s.vel.end(), {v(rng), v(rng), v(rng)});
         s.rho.push_back(rho(rng));
         s.type.push_back(3);

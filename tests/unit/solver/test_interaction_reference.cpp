@@ -26,19 +26,22 @@ constexpr double kDp = 0.01;
 struct Options {
   int dim, kernel, visco, ddt, shifting;
   std::string name() const {
-    return std::to_string(dim) + "D kernel " + std::to_string(kernel) + " visco " + std::to_string(visco) +
-           " ddt " + std::to_string(ddt) + " shifting " + std::to_string(shifting);
+    return std::to_string(dim) + "D kernel " + std::to_string(kernel) + " visco " +
+           std::to_string(visco) + " ddt " + std::to_string(ddt) + " shifting " +
+           std::to_string(shifting);
   }
 };
 
-double h_of(int dim) { return dim == 2 ? 0.015 : 0.017; }
+double h_of(int dim) {
+  return dim == 2 ? 0.015 : 0.017;
+}
 
 /// A jittered block of fluid over two wall layers and a wall column, some of whose particles
 /// move; random velocities, densities and (fluid) SPS stresses.
 ParticleState cloud(int dim, unsigned seed) {
   std::mt19937_64 rng(seed);
-  std::uniform_real_distribution<double> jitter(-0.25 * kDp, 0.25 * kDp), vel(-0.5, 0.5), rho(995, 1008),
-      wall_rho(998, 1004), stress(-2e-3, 2e-3);
+  std::uniform_real_distribution<double> jitter(-0.25 * kDp, 0.25 * kDp), vel(-0.5, 0.5),
+      rho(995, 1008), wall_rho(998, 1004), stress(-2e-3, 2e-3);
   ParticleState s;
   s.set_has(Field::tau, true);
   const int nx = dim == 2 ? 20 : 8, ny = dim == 2 ? 1 : 8, nz = dim == 2 ? 15 : 8;
@@ -50,7 +53,8 @@ ParticleState cloud(int dim, unsigned seed) {
     const double vx = fluid ? vel(rng) : t == ParticleType::kMoving ? 0.2 : 0.0;
     const double vy = dim == 3 && fluid ? vel(rng) : 0.0;
     const double vz = fluid ? vel(rng) : t == ParticleType::kMoving ? 0.1 : 0.0;
-    s.vel.insert(s.vel.end(), {static_cast<float>(vx), static_cast<float>(vy), static_cast<float>(vz)});
+    s.vel.insert(s.vel.end(),
+                 {static_cast<float>(vx), static_cast<float>(vy), static_cast<float>(vz)});
     s.rho.push_back(static_cast<float>(fluid ? rho(rng) : wall_rho(rng)));
     s.type.push_back(static_cast<std::uint8_t>(t));
     s.id.push_back(id++);
@@ -60,14 +64,15 @@ ParticleState cloud(int dim, unsigned seed) {
   for (int k = 1; k <= 2; ++k)  // two wall layers under the fluid, and one column beside it
     for (int j = 0; j < ny; ++j)
       for (int i = -2; i < nx; ++i)
-        add(x0 + i * kDp, y0 + j * kDp, z0 - k * kDp, i % 3 == 0 ? ParticleType::kMoving : ParticleType::kFixed);
+        add(x0 + i * kDp, y0 + j * kDp, z0 - k * kDp,
+            i % 3 == 0 ? ParticleType::kMoving : ParticleType::kFixed);
   for (int j = 0; j < ny; ++j)
     for (int m = 0; m < nz; ++m) add(x0 - kDp, y0 + j * kDp, z0 + m * kDp, ParticleType::kFixed);
   for (int m = 0; m < nz; ++m)
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
-        add(x0 + i * kDp + jitter(rng), dim == 2 ? 0.0 : y0 + j * kDp + jitter(rng), z0 + m * kDp + jitter(rng),
-            ParticleType::kFluid);
+        add(x0 + i * kDp + jitter(rng), dim == 2 ? 0.0 : y0 + j * kDp + jitter(rng),
+            z0 + m * kDp + jitter(rng), ParticleType::kFluid);
   s.owned = s.id.size();
   return s;
 }
@@ -108,11 +113,13 @@ double grad_factor(int kernel, int dim, double h, double r) {
   const double q = r / h;
   if (q >= 2) return 0;
   if (kernel == 1) {  // cubic spline (Monaghan & Lattanzio 1985)
-    const double ad = dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h) : 1.0 / (std::numbers::pi * h * h * h);
+    const double ad =
+        dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h) : 1.0 / (std::numbers::pi * h * h * h);
     const double dwdq = q < 1 ? -3 * q + 2.25 * q * q : -0.75 * (2 - q) * (2 - q);
     return r > 0 ? ad * dwdq / (h * r) : ad * -3 / (h * h);
   }
-  const double ad = dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h) : 21.0 / (16.0 * std::numbers::pi * h * h * h);
+  const double ad = dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
+                             : 21.0 / (16.0 * std::numbers::pi * h * h * h);
   return -5 * ad * std::pow(1 - q / 2, 3) / (h * h);  // Wendland C2
 }
 
@@ -125,11 +132,12 @@ struct Expected {
   double visc = 0;  // max over neighbours of v.r / (r^2 + eta^2) (the particle itself gives 0)
 };
 
-std::vector<Expected> reference(const ParticleState& s, const Options& o, const ResolvedConstants& k,
-                                const CaseDef& c) {
+std::vector<Expected> reference(const ParticleState& s, const Options& o,
+                                const ResolvedConstants& k, const CaseDef& c) {
   const std::size_t n = s.owned;
   const double h = k.h, eta2 = 0.01 * h * h, cs0 = std::sqrt(k.gamma * k.b / k.rho0);
-  const double alpha = c.parameters.visco, nu = c.parameters.visco, vbf = c.parameters.visco_bound_factor;
+  const double alpha = c.parameters.visco, nu = c.parameters.visco,
+               vbf = c.parameters.visco_bound_factor;
   const double delta = c.parameters.density_dt_value, gz = c.constants.gravity.z;
   const auto pressure = [&](double rho) { return k.b * (std::pow(rho / k.rho0, k.gamma) - 1); };
   std::vector<Expected> e(n);
@@ -151,8 +159,9 @@ std::vector<Expected> reference(const ParticleState& s, const Options& o, const 
       if (r >= 2 * h) continue;
       // Shifting mode 1 stops at any wall, mode 2 at fixed walls; near the support's edge
       // the float and double tests may disagree on whether b is inside.
-      const bool blocks = (o.shifting == 1 && !b_fluid) ||
-                          (o.shifting == 2 && s.type[b] == static_cast<std::uint8_t>(ParticleType::kFixed));
+      const bool blocks =
+          (o.shifting == 1 && !b_fluid) ||
+          (o.shifting == 2 && s.type[b] == static_cast<std::uint8_t>(ParticleType::kFixed));
       if (blocks && a_fluid) {
         if (r > 2 * h * (1 - 1e-5)) {
           x.block_uncertain = true;
@@ -188,7 +197,8 @@ std::vector<Expected> reference(const ParticleState& s, const Options& o, const 
       }
       double term[3];
       for (int q = 0; q < 3; ++q) term[q] = grad * dr[q] + velt * dv[q];
-      if (o.visco == 2) {  // SPS stress: m_b (t_a + t_b) . grad W, t = tau / rho as the state holds it
+      if (o.visco ==
+          2) {  // SPS stress: m_b (t_a + t_b) . grad W, t = tau / rho as the state holds it
         const auto t = [&](std::size_t p, int i, int j) {
           static constexpr int kIdx[3][3] = {{0, 1, 2}, {1, 3, 4}, {2, 4, 5}};
           return double(s.tau[6 * p + kIdx[i][j]]);
@@ -235,7 +245,8 @@ std::vector<Expected> reference(const ParticleState& s, const Options& o, const 
 /// CI 0.0066, filter width dp).
 std::array<double, 6> sps_stress(const double g[6], double rho) {
   const double smag = std::pow(0.12 * kDp, 2), blin = (2.0 / 3.0) * 0.0066 * kDp * kDp;
-  const double s2 = 2 * (g[0] * g[0] + g[3] * g[3] + g[5] * g[5]) + g[1] * g[1] + g[2] * g[2] + g[4] * g[4];
+  const double s2 =
+      2 * (g[0] * g[0] + g[3] * g[3] + g[5] * g[5]) + g[1] * g[1] + g[2] * g[2] + g[4] * g[4];
   const double nu_t = smag * std::sqrt(s2), div = g[0] + g[3] + g[5];
   const double iso = -((2.0 / 3.0) * nu_t * div + blin * s2);
   return {(2 * nu_t * g[0] + iso) / rho, nu_t * g[1] / rho, nu_t * g[2] / rho,
@@ -275,13 +286,16 @@ void check(const Options& o, unsigned seed) {
     const auto near = [&](double got, double ref, double scale, const char* what, int q) {
       if (std::abs(got - ref) <= kRel * scale + 1e-12) return;
       if (++bad > 5) return;  // the first five failures of a set are enough to read
-      ADD_FAILURE() << what << "[" << q << "] of row " << a << " (id " << s.id[a] << ", type " << int(s.type[a])
-                    << "): " << got << " against " << ref << " (terms' scale " << scale << ")";
+      ADD_FAILURE() << what << "[" << q << "] of row " << a << " (id " << s.id[a] << ", type "
+                    << int(s.type[a]) << "): " << got << " against " << ref << " (terms' scale "
+                    << scale << ")";
     };
-    for (int q = 0; q < 3; ++q) near(d.ace[3 * a + q], fluid ? e.ace[q] : 0.0, e.ace_abs[q], "ace", q);
+    for (int q = 0; q < 3; ++q)
+      near(d.ace[3 * a + q], fluid ? e.ace[q] : 0.0, e.ace_abs[q], "ace", q);
     near(d.drho[a], e.drho, e.drho_abs, "drho", 0);
     if (!fluid) continue;
-    max_ace = std::max(max_ace, std::sqrt(e.ace[0] * e.ace[0] + e.ace[1] * e.ace[1] + e.ace[2] * e.ace[2]));
+    max_ace = std::max(max_ace,
+                       std::sqrt(e.ace[0] * e.ace[0] + e.ace[1] * e.ace[1] + e.ace[2] * e.ace[2]));
     max_visc = std::max(max_visc, e.visc);
     if (o.visco == 2) {
       // tau is quadratic in the gradient: an error kRel G in each sum (G the largest sum of
@@ -297,7 +311,8 @@ void check(const Options& o, unsigned seed) {
       const float div = d.shift[4 * a + 3];
       if (e.block_uncertain) continue;
       if (e.blocked) {
-        EXPECT_EQ(div, Derivatives::kShiftBlocked) << "row " << a << " is next to a wall that stops its shift";
+        EXPECT_EQ(div, Derivatives::kShiftBlocked)
+            << "row " << a << " is next to a wall that stops its shift";
       } else {
         near(div, e.shift[3], e.shift_abs[3], "div r", 3);
       }
@@ -315,7 +330,8 @@ TEST_P(InteractionReference, EveryOptionSetMatchesAllPairsInDouble) {
   for (int kernel : {1, 2})
     for (int visco : {1, 2, 3})
       for (int ddt : {0, 1, 2, 3})
-        for (int shifting : {0, 1, 2, 3}) check({dim, kernel, visco, ddt, shifting}, 17u + static_cast<unsigned>(dim));
+        for (int shifting : {0, 1, 2, 3})
+          check({dim, kernel, visco, ddt, shifting}, 17u + static_cast<unsigned>(dim));
 }
 
 INSTANTIATE_TEST_SUITE_P(Dims, InteractionReference, ::testing::Values(2, 3),

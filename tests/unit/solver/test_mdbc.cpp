@@ -25,7 +25,8 @@ struct Fluid {
 
 /// Fluid on a jittered lattice of spacing dp filling z > 0 over [-w, w] (y too in 3D), with
 /// rho = rho0 + g . x.
-Fluid linear_fluid(int dim, double dp, double w, double top, const double g[3], std::uint32_t seed) {
+Fluid linear_fluid(int dim, double dp, double w, double top, const double g[3],
+                   std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.15 * dp, 0.15 * dp);
   Fluid f;
@@ -34,7 +35,8 @@ Fluid linear_fluid(int dim, double dp, double w, double top, const double g[3], 
   for (int k = 0; k < nz; ++k)
     for (int j = dim == 3 ? -n : 0; j <= (dim == 3 ? n : 0); ++j)
       for (int i = -n; i <= n; ++i) {
-        const double x = i * dp + jitter(rng), y = dim == 3 ? j * dp + jitter(rng) : 0.0, z = (k + 0.5) * dp + jitter(rng);
+        const double x = i * dp + jitter(rng), y = dim == 3 ? j * dp + jitter(rng) : 0.0,
+                     z = (k + 0.5) * dp + jitter(rng);
         f.x.insert(f.x.end(), {x, y, z});
         f.rho.push_back(static_cast<float>(1000.0 + g[0] * x + g[1] * y + g[2] * z));
       }
@@ -167,8 +169,8 @@ TEST(Mdbc, CellListPassMatchesTheDirectSumsForAnyThreadCount) {
 /// A 2D state: a flat bed of three layers under z = 0 over |x| < (half + 1/2) dp (normals up,
 /// 2 (k + 1/2) dp), optionally a vertical wall of three layers left of x = 0 moving at wall_u
 /// (normals +x), and the fluid particles given (x, z, u, w).
-ParticleState wall_state(double dp, bool side_wall, const std::vector<std::array<double, 4>>& fluid, float wall_u,
-                         int half = 8) {
+ParticleState wall_state(double dp, bool side_wall, const std::vector<std::array<double, 4>>& fluid,
+                         float wall_u, int half = 8) {
   ParticleState s;
   auto add = [&s](double x, double z, float u, const std::array<float, 3>& n, std::uint8_t type) {
     s.pos.insert(s.pos.end(), {x, 0.0, z});
@@ -183,7 +185,8 @@ ParticleState wall_state(double dp, bool side_wall, const std::vector<std::array
   if (side_wall)
     for (int layer = 0; layer < 3; ++layer)
       for (int k = 0; k < 8; ++k)
-        add(-(layer + 0.5) * dp, (k + 0.5) * dp, wall_u, {float((2 * layer + 1) * dp), 0.0f, 0.0f}, 1);
+        add(-(layer + 0.5) * dp, (k + 0.5) * dp, wall_u, {float((2 * layer + 1) * dp), 0.0f, 0.0f},
+            1);
   for (const auto& f : fluid) {
     s.pos.insert(s.pos.end(), {f[0], 0.0, f[1]});
     s.vel.insert(s.vel.end(), {float(f[2]), 0.0f, float(f[3])});
@@ -198,8 +201,10 @@ ParticleState wall_state(double dp, bool side_wall, const std::vector<std::array
 
 /// Runs the no-penetration pass over `s` (unsorted rows: sorts a copy) and returns the fluid
 /// velocities (x, z) in the order given, and the changed count.
-std::vector<std::array<float, 2>> no_pen(ParticleState s, double dp, bool verlet, std::uint64_t* changed,
-                                        std::vector<std::array<float, 2>>* prev = nullptr, double extent = 0.2) {
+std::vector<std::array<float, 2>> no_pen(ParticleState s, double dp, bool verlet,
+                                         std::uint64_t* changed,
+                                         std::vector<std::array<float, 2>>* prev = nullptr,
+                                         double extent = 0.2) {
   MdbcSettings set = settings(2, false, dp);
   set.dp = dp;
   CellList cells;
@@ -229,12 +234,12 @@ TEST(NoPenetration, StopsAnApproachInsideTheBandAndNothingElse) {
   const double dp = 0.01;
   std::uint64_t changed = 0;
   const std::vector<std::array<double, 4>> fluid = {
-      {0.0, 0.5 * dp, 0.3, -0.2},     // natural height, approaching
-      {0.03, 0.25 * dp, 0.3, -0.2},   // the band's edge
-      {-0.03, 0.125 * dp, 0.3, -0.2}, // half way in
-      {0.06, 0.0, 0.3, -0.2},         // on the surface
-      {-0.06, -0.2 * dp, 0.3, -0.2},  // behind it
-      {0.045, 0.1 * dp, 0.3, 0.2},    // close but moving away
+      {0.0, 0.5 * dp, 0.3, -0.2},      // natural height, approaching
+      {0.03, 0.25 * dp, 0.3, -0.2},    // the band's edge
+      {-0.03, 0.125 * dp, 0.3, -0.2},  // half way in
+      {0.06, 0.0, 0.3, -0.2},          // on the surface
+      {-0.06, -0.2 * dp, 0.3, -0.2},   // behind it
+      {0.045, 0.1 * dp, 0.3, 0.2},     // close but moving away
   };
   const auto v = no_pen(wall_state(dp, false, fluid, 0.0f), dp, false, &changed);
   ASSERT_EQ(v.size(), fluid.size());
@@ -287,8 +292,8 @@ struct SlipScene {
   std::size_t nb = 0;
 };
 
-SlipScene slip_scene(const MdbcSettings& set, double dp, const float u[3], double shear, std::uint8_t wall_type,
-                     int half = 5) {
+SlipScene slip_scene(const MdbcSettings& set, double dp, const float u[3], double shear,
+                     std::uint8_t wall_type, int half = 5) {
   SlipScene sc;
   const double g[3] = {0.0, 0.0, -9.81};
   const Fluid f = linear_fluid(3, dp, half * dp, 0.06, g, 11);
@@ -353,11 +358,15 @@ TEST(MdbcSlip, MirrorsAUniformFlowAsEachModeSays) {
         }
         float expect[3];
         for (int c = 0; c < 3; ++c) {
-          if (mode == 1) expect[c] = 0.0f;  // the rows' own velocity, which was zero
-          else if (mode == 2) expect[c] = 2 * vw[c] - u[c];
-          else expect[c] = c == 2 ? 2 * vw[c] - u[c] : u[c];
+          if (mode == 1)
+            expect[c] = 0.0f;  // the rows' own velocity, which was zero
+          else if (mode == 2)
+            expect[c] = 2 * vw[c] - u[c];
+          else
+            expect[c] = c == 2 ? 2 * vw[c] - u[c] : u[c];
         }
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(v[c], expect[c], 2e-6) << "mode " << mode << " c " << c;
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(v[c], expect[c], 2e-6) << "mode " << mode << " c " << c;
       }
     }
   }
@@ -385,11 +394,13 @@ TEST(MdbcSlip, CellListPassMatchesTheDirectSumsForAnyThreadCount) {
     double largest = 0;
     for (std::size_t r = 0; r < sc.s.owned; ++r) {
       if (sc.s.type[r] == 3) continue;
-      const double xg[3] = {sc.s.pos[3 * r], sc.s.pos[3 * r + 1], sc.s.pos[3 * r + 2] + sc.s.normal[3 * r + 2]};
+      const double xg[3] = {sc.s.pos[3 * r], sc.s.pos[3 * r + 1],
+                            sc.s.pos[3 * r + 2] + sc.s.normal[3 * r + 2]};
       float direct[3];
       mdbc_velocity(set, xg, &sc.s.normal[3 * r], nullptr, sc.fx, sc.frho, sc.fv, direct);
       for (int c = 0; c < 3; ++c) {
-        EXPECT_NEAR(by_thread[0][3 * r + c], direct[c], 4 * 6e-8 * 0.6) << "mode " << mode << " row " << r;
+        EXPECT_NEAR(by_thread[0][3 * r + c], direct[c], 4 * 6e-8 * 0.6)
+            << "mode " << mode << " row " << r;
         largest = std::max(largest, std::abs(double(direct[0])));
       }
       // The ghost node sees the shear: the x velocity mirrored from deeper nodes is larger.

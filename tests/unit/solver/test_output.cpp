@@ -620,7 +620,8 @@ TEST(ParticleStateOrder, PutInIdOrderRefusesAnIdBeyondTheBoundAndATwiceHeldId) {
     s.put_in_id_order(top);
     FAIL() << "an id equal to the bound was accepted";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("not below the run's id bound"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not below the run's id bound"), std::string::npos)
+        << e.what();
   }
   ParticleState twice = random_state(50, 0, 24);
   twice.id[7] = twice.id[3];
@@ -764,7 +765,7 @@ struct Json {
   enum Kind { kNull, kNumber, kString, kObject, kArray } kind = kNull;
   std::string text;  ///< string value, or the number as written
   std::map<std::string, Json> members;
-  std::vector<Json> items;  ///< array elements
+  std::vector<Json> items;         ///< array elements
   std::vector<std::string> order;  ///< member names as they appear
 };
 
@@ -976,8 +977,14 @@ TEST_F(OutputTest, RunJsonHoldsEveryFieldExactly) {
   const Json& ranks = j.members.at("per_rank");
   ASSERT_EQ(ranks.kind, Json::kArray);
   ASSERT_EQ(ranks.items.size(), 2u);
-  const std::vector<std::string> rank_keys = {"rank", "particles", "halo_particles", "halo_sent", "neighbour_ranks",
-                                              "compute_seconds", "communication_seconds", "wait_seconds",
+  const std::vector<std::string> rank_keys = {"rank",
+                                              "particles",
+                                              "halo_particles",
+                                              "halo_sent",
+                                              "neighbour_ranks",
+                                              "compute_seconds",
+                                              "communication_seconds",
+                                              "wait_seconds",
                                               "migrated_out"};
   EXPECT_EQ(ranks.items[1].order, rank_keys);
   EXPECT_EQ(ranks.items[1].members.at("rank").text, "1");

@@ -36,7 +36,8 @@ void expect_row(const ParticleState& s, std::size_t row, std::size_t was) {
     using T = typename decltype(def)::type;
     if (!s.has(def.field)) return;
     for (int c = 0; c < def.width; ++c)
-      EXPECT_EQ(v[def.width * row + c], static_cast<T>(1000 * was + 10 * static_cast<int>(def.field) + c))
+      EXPECT_EQ(v[def.width * row + c],
+                static_cast<T>(1000 * was + 10 * static_cast<int>(def.field) + c))
           << field_name(def.field) << " row " << row;
   });
 }
@@ -51,8 +52,8 @@ TEST(ParticleFields, DatasetNamesAndRolesAsTheFilesHaveThem) {
 }
 
 TEST(ParticleFields, PermuteAndCompactMoveEveryHeldField) {
-  ParticleState s = numbered_state(7, {Field::pos_prev, Field::vel_prev, Field::rho_prev, Field::tau,
-                                       Field::normal, Field::trace});
+  ParticleState s = numbered_state(7, {Field::pos_prev, Field::vel_prev, Field::rho_prev,
+                                       Field::tau, Field::normal, Field::trace});
   const std::vector<std::uint32_t> order = {6, 2, 0, 5, 1, 3, 4};
   s.permute(order);
   for (std::size_t k = 0; k < order.size(); ++k) expect_row(s, k, order[k]);
@@ -72,7 +73,8 @@ TEST(ParticleFields, FieldsNotHeldStayEmpty) {
 }
 
 TEST(ParticleFields, RecordsHoldTheHeldFieldsOfTheirRole) {
-  ParticleState s = numbered_state(3, {Field::pos_prev, Field::vel_prev, Field::rho_prev, Field::tau, Field::normal});
+  ParticleState s = numbered_state(
+      3, {Field::pos_prev, Field::vel_prev, Field::rho_prev, Field::tau, Field::normal});
   const RecordLayout migrated = RecordLayout::of(s, kMigrated);
   // pos 24 + vel 12 + rho 4 + type 1 + id 8 + mk 2 + pos_prev 24 + vel_prev 12 + rho_prev 4 +
   // tau 24 + normal 12 (the trace field is not held).
@@ -89,7 +91,8 @@ TEST(ParticleFields, RecordsHoldTheHeldFieldsOfTheirRole) {
   // A record packed from one row and unpacked into another state's row holds every field.
   std::vector<unsigned char> record(migrated.bytes);
   migrated.pack(s, 2, record.data());
-  ParticleState t = numbered_state(2, {Field::pos_prev, Field::vel_prev, Field::rho_prev, Field::tau, Field::normal});
+  ParticleState t = numbered_state(
+      2, {Field::pos_prev, Field::vel_prev, Field::rho_prev, Field::tau, Field::normal});
   migrated.unpack(t, 0, record.data());
   expect_row(t, 0, 2);
   expect_row(t, 1, 1);
@@ -97,7 +100,7 @@ TEST(ParticleFields, RecordsHoldTheHeldFieldsOfTheirRole) {
 
 TEST(ParticleFields, DropHaloTrimsOnlyTheArraysWithHaloRows) {
   ParticleState s = numbered_state(4, {Field::pos_prev, Field::tau});
-  s.owned = 3;  // the last row plays a halo row
+  s.owned = 3;           // the last row plays a halo row
   s.pos_prev.resize(9);  // history has no halo rows
   s.drop_halo();
   EXPECT_EQ(s.size(), 3u);
@@ -116,7 +119,8 @@ TEST(TraceField, CheckNamesTheRowThatDoesNotMatch) {
     check_trace(s, "test");
     FAIL() << "a wrong trace passed";
   } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("row 2 (owned, particle id 42)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("row 2 (owned, particle id 42)"), std::string::npos)
+        << e.what();
   }
   EXPECT_NE(trace_value(0), trace_value(1));
 }

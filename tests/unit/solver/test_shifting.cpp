@@ -16,7 +16,7 @@ namespace {
 
 constexpr double kH = 0.02;
 constexpr double kDp = 0.01;
-constexpr float kMass = 0.001f;       // rho0 dp^3
+constexpr float kMass = 0.001f;        // rho0 dp^3
 constexpr float kMassBound = 0.0012f;  // unlike the fluid's, so that a mix-up shows
 
 /// The constants of the test; in 2D the masses are rho0 dp^2 (times the 3D ones / dp).
@@ -66,8 +66,8 @@ Derivatives sums(ParticleState& s, int mode) {
   d.with_shift = true;
   d.begin_pass(s.owned);
   const WendlandKernel<Dim, float> kernel(kH);
-  interact<Dim, WendlandKernel<Dim, float>, ArtificialViscosity, NoDiffusion, true>(hot, cells, PassRows{}, kernel,
-                                                                                     constants(Dim), d);
+  interact<Dim, WendlandKernel<Dim, float>, ArtificialViscosity, NoDiffusion, true>(
+      hot, cells, PassRows{}, kernel, constants(Dim), d);
   return d;
 }
 
@@ -94,7 +94,8 @@ TEST(Shifting, SumsOfAFewNeighboursByHand) {
   auto make = [&] {
     ParticleState s;
     add(s, xa, ya, za, 3);
-    for (int k = 0; k < 3; ++k) add(s, xa + nb[k][0], ya + nb[k][1], za + nb[k][2], types[k], rhos[k]);
+    for (int k = 0; k < 3; ++k)
+      add(s, xa + nb[k][0], ya + nb[k][1], za + nb[k][2], types[k], rhos[k]);
     return s;
   };
   double g[3] = {0, 0, 0}, g_abs[3] = {0, 0, 0}, div = 0;
@@ -229,14 +230,16 @@ TEST(Shifting, ADisplacedParticleIsMovedBackTowardsItsSite) {
   const float* dr = d.shift.data() + 4 * r;
   const double along = (dr[0] * off[0] + dr[1] * off[1] + dr[2] * off[2]);
   const double off_len = std::sqrt(off[0] * off[0] + off[1] * off[1] + off[2] * off[2]);
-  const double dr_len = std::sqrt(double(dr[0]) * dr[0] + double(dr[1]) * dr[1] + double(dr[2]) * dr[2]);
+  const double dr_len =
+      std::sqrt(double(dr[0]) * dr[0] + double(dr[1]) * dr[1] + double(dr[2]) * dr[2]);
   // Back towards the site (the component against the offset is most of the move), by less than
   // the offset, so the step does not overshoot.
   EXPECT_LT(along, -0.9 * dr_len * off_len);
   EXPECT_GT(dr_len, 0);
   EXPECT_LT(dr_len, off_len);
   // Exactly A h |v| dt grad C (below the cap, no surface threshold).
-  for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(dr[c], static_cast<float>(-2 * kH * 1.0 * 1e-4 * grad[c])) << c;
+  for (int c = 0; c < 3; ++c)
+    EXPECT_FLOAT_EQ(dr[c], static_cast<float>(-2 * kH * 1.0 * 1e-4 * grad[c])) << c;
 }
 
 TEST(Shifting, DisplacementRule) {
@@ -249,13 +252,12 @@ TEST(Shifting, DisplacementRule) {
   Derivatives d;
   d.with_shift = true;
   d.begin_pass(6);
-  const float rows[6][4] = {
-      {1, 0, -2, 3.0f},                                // 0: div r above dim
-      {10, 0, -20, 2.0f},                              // 1: div r = dim: the whole move
-      {10, 0, -20, 1.0f},                              // 2: below TFS
-      {10, 0, -20, Derivatives::kShiftBlocked},        // 3: blocked
-      {1e4f, 0, 0, 3.0f},                              // 4: capped
-      {10, 0, -20, 3.0f}};                             // 5: a boundary row
+  const float rows[6][4] = {{1, 0, -2, 3.0f},    // 0: div r above dim
+                            {10, 0, -20, 2.0f},  // 1: div r = dim: the whole move
+                            {10, 0, -20, 1.0f},  // 2: below TFS
+                            {10, 0, -20, Derivatives::kShiftBlocked},  // 3: blocked
+                            {1e4f, 0, 0, 3.0f},                        // 4: capped
+                            {10, 0, -20, 3.0f}};                       // 5: a boundary row
   for (int q = 0; q < 6; ++q)
     for (int c = 0; c < 4; ++c) d.shift[4 * q + c] = rows[q][c];
   ShiftSettings k;

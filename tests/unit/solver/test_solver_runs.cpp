@@ -36,7 +36,8 @@ void expect_same_particles(const std::string& a, const std::string& b) {
 
 /// Runs `t` on one thread, on two, and on two to 0.04 s then one from the checkpoint to 0.06 s,
 /// in DIR/one, two and split; expects the same bits at 0.06 s. Returns DIR/one's run directory.
-std::string expect_same_bits_for_threads_and_restart(const std::string& dir, const test::CaseText& t) {
+std::string expect_same_bits_for_threads_and_restart(const std::string& dir,
+                                                     const test::CaseText& t) {
   const std::string one = test::make_run(dir + "/one", t);
   const std::string two = test::make_run(dir + "/two", t);
   const std::string split = test::make_run(dir + "/split", t);
@@ -65,7 +66,8 @@ TEST(SolverRuns, SameBitsForVerletOneAndTwoThreads) {
   const std::string dir = test::fresh_dir("solver_threads_verlet");
   std::string params = kParams;
   params.replace(params.find(R"(value="2"/>)"), 11, R"(value="1"/>)");  // StepAlgorithm 1
-  const auto t = test::column_case(0.02, 0.4, 0.6, params + R"(<parameter key="VerletSteps" value="7"/>)");
+  const auto t =
+      test::column_case(0.02, 0.4, 0.6, params + R"(<parameter key="VerletSteps" value="7"/>)");
   const std::string r1 = test::make_run(dir + "/one", t);
   const std::string r2 = test::make_run(dir + "/two", t);
   test::solve(r1, 0.04, 0.04, 1);
@@ -82,8 +84,8 @@ TEST(SolverRuns, RestartGivesTheSameBitsAsAnUninterruptedRun) {
     const std::string whole = test::make_run(dir + "/whole" + algorithm, t);
     const std::string split = test::make_run(dir + "/split" + algorithm, t);
     test::solve(whole, 0.06, 0.02);
-    test::solve(split, 0.04, 0.02);              // stops at t >= 0.04, checkpoint there
-    test::solve(split, 0.06, 0.02, 0, true);     // continues to 0.06
+    test::solve(split, 0.04, 0.02);           // stops at t >= 0.04, checkpoint there
+    test::solve(split, 0.06, 0.02, 0, true);  // continues to 0.06
     expect_same_particles(test::part_path(whole, 3), test::part_path(split, 3));
   }
 }
@@ -95,13 +97,17 @@ TEST(SolverRuns, SpsViscositySameBitsForOneAndTwoThreadsAndAcrossARestart) {
   std::string params = kParams;
   params.replace(params.find(R"("Visco" value="0.05")"), 20, R"("Visco" value="1e-6")");
   params += R"(<parameter key="ViscoTreatment" value="2"/>)";
-  const std::string one = expect_same_bits_for_threads_and_restart(dir, test::column_case(0.02, 0.4, 0.6, params));
+  const std::string one =
+      expect_same_bits_for_threads_and_restart(dir, test::column_case(0.02, 0.4, 0.6, params));
   // The stress term is live: without it (laminar alone) the flow differs.
   std::string laminar_params = params;
-  laminar_params.replace(laminar_params.find(R"("ViscoTreatment" value="2")"), 26, R"("ViscoTreatment" value="3")");
-  const std::string laminar = test::make_run(dir + "/laminar", test::column_case(0.02, 0.4, 0.6, laminar_params));
+  laminar_params.replace(laminar_params.find(R"("ViscoTreatment" value="2")"), 26,
+                         R"("ViscoTreatment" value="3")");
+  const std::string laminar =
+      test::make_run(dir + "/laminar", test::column_case(0.02, 0.4, 0.6, laminar_params));
   test::solve(laminar, 0.06, 0.02, 1);
-  EXPECT_NE(read_particle_file(test::part_path(one, 3)).vel, read_particle_file(test::part_path(laminar, 3)).vel);
+  EXPECT_NE(read_particle_file(test::part_path(one, 3)).vel,
+            read_particle_file(test::part_path(laminar, 3)).vel);
   // A laminar checkpoint holds no stress: continuing it as an SPS case is refused, not started
   // from zero stress without a word.
   std::ifstream in(laminar + "/case.xml");
@@ -117,25 +123,33 @@ TEST(SolverRuns, SpsViscositySameBitsForOneAndTwoThreadsAndAcrossARestart) {
 TEST(SolverRuns, ShiftingSameBitsForOneAndTwoThreadsAndAcrossARestart) {
   // Shifting 3 with free-surface detection (Symplectic), and Shifting 1 under Verlet.
   const std::string dir = test::fresh_dir("solver_shifting");
-  const std::string shift3 = std::string(kParams) + R"(<parameter key="Shifting" value="3"/><parameter key="ShiftTFS" value="1.5"/>)";
-  const std::string one = expect_same_bits_for_threads_and_restart(dir + "/full", test::column_case(0.02, 0.4, 0.6, shift3));
+  const std::string shift3 =
+      std::string(kParams) +
+      R"(<parameter key="Shifting" value="3"/><parameter key="ShiftTFS" value="1.5"/>)";
+  const std::string one = expect_same_bits_for_threads_and_restart(
+      dir + "/full", test::column_case(0.02, 0.4, 0.6, shift3));
   std::string verlet = kParams;
   verlet.replace(verlet.find(R"(value="2"/>)"), 11, R"(value="1"/>)");  // StepAlgorithm 1
-  expect_same_bits_for_threads_and_restart(dir + "/verlet",
-                                           test::column_case(0.02, 0.4, 0.6, verlet + R"(<parameter key="Shifting" value="1"/>)"));
+  expect_same_bits_for_threads_and_restart(
+      dir + "/verlet",
+      test::column_case(0.02, 0.4, 0.6, verlet + R"(<parameter key="Shifting" value="1"/>)"));
   // It acts: without it the particles end elsewhere, some by more than 1e-5 m (5e-4 dp), where
   // the rounding of another instantiation of the loop, grown over some 60 steps, stays orders
   // of magnitude below (a shift is up to A h |v| dt |grad C| ~ 2 x 0.028 x 0.5 x 1e-4 x 20 =
   // 6e-5 m a step here).
-  const std::string plain = test::make_run(dir + "/plain", test::column_case(0.02, 0.4, 0.6, kParams));
+  const std::string plain =
+      test::make_run(dir + "/plain", test::column_case(0.02, 0.4, 0.6, kParams));
   const auto run = test::solve(plain, 0.06, 0.02, 1);
   const ParticleArrays a = read_particle_file(test::part_path(one, 3));
   const ParticleArrays b = read_particle_file(test::part_path(plain, 3));
   ASSERT_EQ(a.id, b.id);
   double largest = 0;
-  for (std::size_t k = 0; k < a.pos.size(); ++k) largest = std::max(largest, std::abs(a.pos[k] - b.pos[k]));
+  for (std::size_t k = 0; k < a.pos.size(); ++k)
+    largest = std::max(largest, std::abs(a.pos[k] - b.pos[k]));
   EXPECT_GT(largest, 1e-5);
-  EXPECT_LT(largest, 0.02);  // a particle spacing: shifting evens the particles out, it does not move the flow
+  EXPECT_LT(
+      largest,
+      0.02);  // a particle spacing: shifting evens the particles out, it does not move the flow
   EXPECT_GT(run.steps, 10);
 }
 
@@ -146,7 +160,8 @@ TEST(SolverRuns, ParticlesLeavingTheDomainAreExcludedWithTheirReason) {
   t.dp = "0.02";
   t.pointmin = R"(x="-0.1" y="0" z="-0.1")";
   t.pointmax = R"(x="1.1" y="0" z="1.1")";
-  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0.4" y="-1" z="0.2"/><size x="0.2" y="2" z="0.1"/></drawbox>
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0.4" y="-1" z="0.2"/><size x="0.2" y="2" z="0.1"/></drawbox>
     <setmkbound mk="0"/><drawbox><boxfill>bottom</boxfill><point x="0" y="-1" z="0"/><size x="0.2" y="2" z="0"/></drawbox>)";
   t.parameters = std::string(kParams);
   // The floor (x 0 .. 0.2, z 0) is beside the fall and sets the domain's bottom: the water
@@ -184,7 +199,8 @@ TEST(SolverRuns, StillWaterStaysAtRest) {
   double sum = 0;
   int n = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.type[i] == 3 && std::abs(p.pos[3 * i + 2] - 0.04) < 0.011 && p.pos[3 * i] > 0.2 && p.pos[3 * i] < 0.8) {
+    if (p.type[i] == 3 && std::abs(p.pos[3 * i + 2] - 0.04) < 0.011 && p.pos[3 * i] > 0.2 &&
+        p.pos[3 * i] < 0.8) {
       sum += h.b * (std::pow(p.rho[i] / h.rho0, 7.0) - 1);
       ++n;
     }
@@ -199,11 +215,15 @@ TEST(SolverRuns, MdbcSameBitsForOneAndTwoThreadsAndAcrossARestart) {
   // first pass; the normals are state the checkpoint must carry.
   const std::string dir = test::fresh_dir("solver_mdbc");
   const std::string one = expect_same_bits_for_threads_and_restart(
-      dir, test::column_case(0.02, 0.4, 0.6, std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)", "0,1,2"));
+      dir, test::column_case(0.02, 0.4, 0.6,
+                             std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)",
+                             "0,1,2"));
   // The correction is live: the dynamic boundary condition gives other densities.
-  const std::string dbc = test::make_run(dir + "/dbc", test::column_case(0.02, 0.4, 0.6, kParams, "0,1,2"));
+  const std::string dbc =
+      test::make_run(dir + "/dbc", test::column_case(0.02, 0.4, 0.6, kParams, "0,1,2"));
   test::solve(dbc, 0.06, 0.02, 1);
-  EXPECT_NE(read_particle_file(test::part_path(one, 3)).rho, read_particle_file(test::part_path(dbc, 3)).rho);
+  EXPECT_NE(read_particle_file(test::part_path(one, 3)).rho,
+            read_particle_file(test::part_path(dbc, 3)).rho);
 }
 
 TEST(SolverRuns, MdbcSlipModesSameBitsForOneAndTwoThreadsAndAcrossARestart) {
@@ -213,7 +233,8 @@ TEST(SolverRuns, MdbcSlipModesSameBitsForOneAndTwoThreadsAndAcrossARestart) {
   // SlipMode 1's).
   const std::string dir = test::fresh_dir("solver_mdbc_slip");
   const std::string mdbc = std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)";
-  const std::string mode1 = test::make_run(dir + "/mode1", test::column_case(0.02, 0.4, 0.6, mdbc, "0,1,2"));
+  const std::string mode1 =
+      test::make_run(dir + "/mode1", test::column_case(0.02, 0.4, 0.6, mdbc, "0,1,2"));
   test::solve(mode1, 0.06, 0.02, 1);
   const ParticleArrays p1 = read_particle_file(test::part_path(mode1, 3));
   for (const char* mode : {"2", "3"}) {
@@ -247,7 +268,8 @@ TEST(SolverRuns, NoSlipOnAShakenTankSameBitsForOneAndTwoThreadsAndAcrossARestart
   // by the checkpoint, including those of rows beyond the fluid's reach, which the correction
   // never sets.
   const std::string dir = test::fresh_dir("solver_noslip_shaken");
-  const std::string params = std::string(kParams) +
+  const std::string params =
+      std::string(kParams) +
       R"(<parameter key="Boundary" value="2"/><parameter key="SlipMode" value="2"/>
          <simulationdomain><posmin x="default - 0.02" y="default" z="default"/>
          <posmax x="default + 0.02" y="default" z="default"/></simulationdomain>)";
@@ -263,7 +285,8 @@ TEST(SolverRuns, NoSlipOnAShakenTankSameBitsForOneAndTwoThreadsAndAcrossARestart
   for (std::size_t r = 0; r < p.size(); ++r) {
     if (p.type[r] == 3) continue;
     moved |= p.pos[3 * r] != p0.pos[3 * r];
-    mirrored |= p.pos[3 * r + 2] < 0 && p.pos[3 * r] > 0.05 && p.pos[3 * r] < 0.35 && std::abs(p.vel[3 * r + 2]) > 1e-3;
+    mirrored |= p.pos[3 * r + 2] < 0 && p.pos[3 * r] > 0.05 && p.pos[3 * r] < 0.35 &&
+                std::abs(p.vel[3 * r + 2]) > 1e-3;
   }
   EXPECT_TRUE(moved);
   EXPECT_TRUE(mirrored);
@@ -297,7 +320,8 @@ TEST(SolverRuns, MdbcHoldsStillWaterWhereItStarted) {
   const std::string dir = test::fresh_dir("solver_mdbc_still");
   const std::string params = std::string(kParams) + R"(<parameter key="Boundary" value="2"/>)";
   const std::string run = test::make_run(dir, test::column_case(0.02, 1.0, 0.4, params, "0,1,2"));
-  const std::string dbc = test::make_run(dir + "/dbc", test::column_case(0.02, 1.0, 0.4, kParams, "0,1,2"));
+  const std::string dbc =
+      test::make_run(dir + "/dbc", test::column_case(0.02, 1.0, 0.4, kParams, "0,1,2"));
   ASSERT_EQ(test::solve(run, 0.5, 0.25).exit_reason, "finished");
   ASSERT_EQ(test::solve(dbc, 0.5, 0.25).exit_reason, "finished");
   // Mean height of the bottom fluid layer (particles below 1.5 dp at the start) over the middle.

@@ -19,12 +19,12 @@ TEST(TimeStep, CflTimesTheSmallerOfForceAndViscousLimits) {
   rule.h = 0.01;
   rule.cs0 = 40;
   solver::Derivatives d;
-  d.max_ace = 100;   // dt_f = sqrt(0.01 / 100) = 0.01
-  d.max_visc = 0;    // dt_cv = 0.01 / 40 = 2.5e-4
+  d.max_ace = 100;  // dt_f = sqrt(0.01 / 100) = 0.01
+  d.max_visc = 0;   // dt_cv = 0.01 / 40 = 2.5e-4
   bool clamped = true;
   EXPECT_DOUBLE_EQ(rule.compute(d, &clamped), 0.2 * 0.01 / 40);
   EXPECT_FALSE(clamped);
-  d.max_ace = 1e6;   // dt_f = 1e-4 < dt_cv
+  d.max_ace = 1e6;  // dt_f = 1e-4 < dt_cv
   EXPECT_DOUBLE_EQ(rule.compute(d, &clamped), 0.2 * std::sqrt(0.01 / 1e6));
   d.max_ace = 0;
   d.max_visc = 1000;  // dt_cv = h / (cs0 + h 1000) = 0.01 / 50
@@ -68,7 +68,8 @@ TEST(Conservation, FreeFluidKeepsZeroMomentumAndItsMass) {
   t.dp = "0.02";
   t.pointmin = R"(x="-1" y="0" z="-1")";
   t.pointmax = R"(x="2" y="0" z="2")";
-  t.mainlist = R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="0.4" y="2" z="0.6"/></drawbox>)";
+  t.mainlist =
+      R"(<setmkfluid mk="0"/><drawbox><boxfill>solid</boxfill><point x="0" y="-1" z="0"/><size x="0.4" y="2" z="0.6"/></drawbox>)";
   t.parameters = R"(<parameter key="Visco" value="0.05"/><parameter key="DensityDT" value="1"/>
     <parameter key="TimeMax" value="1"/><parameter key="TimeOut" value="1"/>
     <simulationdomain><posmin x="-1" y="default" z="-1"/><posmax x="2" y="default" z="2"/></simulationdomain>)";
@@ -76,7 +77,8 @@ TEST(Conservation, FreeFluidKeepsZeroMomentumAndItsMass) {
   // Switch gravity off in the run directory (the density stays hydrostatic).
   std::ifstream in(run + "/case.xml");
   std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  xml = std::regex_replace(xml, std::regex(R"(<gravity [^/]*/>)"), R"(<gravity x="0" y="0" z="0"/>)");
+  xml =
+      std::regex_replace(xml, std::regex(R"(<gravity [^/]*/>)"), R"(<gravity x="0" y="0" z="0"/>)");
   std::ofstream(run + "/case.xml") << xml;
   solver::RunOptions o;
   o.rundir = run;
