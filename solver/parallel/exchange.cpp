@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <numeric>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/timer.hpp"
@@ -67,6 +68,21 @@ void append_records(ParticleState& s, const RecordLayout& layout, const unsigned
 }
 
 }  // namespace
+
+void require_same_fields(const ParticleState& s, MPI_Comm comm) {
+  // Bit k of held: field k held here; of lacking: not held here. Their maxima over the ranks
+  // share a bit where some rank holds a field another lacks.
+  int mask[2] = {0, 0};
+  for (int k = 0; k < kFieldCount; ++k) mask[s.has(static_cast<Field>(k)) ? 0 : 1] |= 1 << k;
+  if (comm_size(comm) > 1) MPI_Allreduce(MPI_IN_PLACE, mask, 2, MPI_INT, MPI_BOR, comm);
+  const int both = mask[0] & mask[1];
+  if (both == 0) return;
+  std::string names;
+  for (int k = 0; k < kFieldCount; ++k)
+    if (both & (1 << k)) names += (names.empty() ? "" : ", ") + std::string(kFieldNames[k]);
+  throw Error("the ranks do not hold the same particle fields (" + names +
+              " held on some ranks only): the records between ranks would not match");
+}
 
 MigrationCount migrate(ParticleState& s, Decomposition& d, MPI_Comm comm) {
   MigrationCount count;

@@ -21,6 +21,10 @@
 
 namespace sph::solver {
 
+/// Collective: throws Error on every rank when the ranks do not hold the same fields (the
+/// records between ranks are laid out from them), naming the fields held on some ranks only.
+void require_same_fields(const ParticleState& s, MPI_Comm comm);
+
 /// What migrate() did on this rank.
 struct MigrationCount {
   std::uint64_t sent = 0, received = 0;

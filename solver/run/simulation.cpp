@@ -91,6 +91,7 @@ void Simulation::load() {
   set_up_decomposition(normal_max);
   set_up_pass_state();
   set_up_motion_and_gauges();
+  require_same_fields(state_, comm_);
   balancer_.start_at(step_);
 }
 
@@ -247,6 +248,7 @@ void Simulation::set_up_decomposition(double normal_max) {
   for (const ExcludedParticle& e : excluded_) id_end = std::max(id_end, e.id + 1);
   id_end_ = peers_.max(id_end);
   balancer_.partition(state_, derivatives_.candidates, *decomposition_);
+  require_same_fields(state_, comm_);
   figures_.migrated_out += migrate(state_, *decomposition_, comm_).sent;
   if (!options_.restart) allocate_history(state_, case_.parameters.step_algorithm);
 }

@@ -10,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <numeric>
+#include <string>
 #include <unordered_map>
 
+#include "core/error.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/exchange.hpp"
 #include "support/mpi_test_main.hpp"
@@ -85,6 +87,20 @@ void expect_fields(const ParticleState& s, std::size_t r) {
 std::uint64_t global_sum(std::uint64_t v) {
   MPI_Allreduce(MPI_IN_PLACE, &v, 1, MPI_UINT64_T, MPI_SUM, MPI_COMM_WORLD);
   return v;
+}
+
+TEST(Exchange, RanksHoldingDifferentFieldsAreRefusedOnEveryRank) {
+  ParticleState s = dealt_lattice();
+  EXPECT_NO_THROW(require_same_fields(s, MPI_COMM_WORLD));
+  if (g_size == 1) return;
+  s.set_has(Field::tau, g_rank == 1);  // held on rank 1 alone
+  try {
+    require_same_fields(s, MPI_COMM_WORLD);
+    ADD_FAILURE() << "rank " << g_rank << ": no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("sps_tau held on some ranks only"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Exchange, MigrationPutsEveryParticleOnTheOwnerOfItsBlock) {
