@@ -752,6 +752,19 @@ void Simulation::report(RunLog* log, const RunTotals& totals) {
   }
 }
 
+void Simulation::warn_dt_clamped(RunLog* log, std::uint64_t& reported) const {
+  // A collapsing dt is announced when it first happens, then at each doubling of the count.
+  if (!(dt_clamped_ > reported && (reported == 0 || dt_clamped_ >= 2 * reported))) return;
+  if (log)
+    log->line(format(
+        "Warning: dt raised to DtMin %.3g s at step %lld (t %.6g s), %llu time%s so far: the CFL, "
+        "force or viscous limit asks for less (max |a| %.4g m/s^2); the run goes on with DtMin",
+        dt_rule_.dt_min, static_cast<long long>(step_ + 1), time_,
+        static_cast<unsigned long long>(dt_clamped_), dt_clamped_ == 1 ? "" : "s",
+        static_cast<double>(derivatives_.max_ace)));
+  reported = dt_clamped_;
+}
+
 RunResult Simulation::run() {
   Timer wall;
   std::optional<RunLog> log;
@@ -781,18 +794,7 @@ RunResult Simulation::run() {
   std::uint64_t clamped_reported = dt_clamped_;
   while (time_ < time_max_) {
     const double dt = step();
-    if (dt_clamped_ > clamped_reported &&
-        (clamped_reported == 0 || dt_clamped_ >= 2 * clamped_reported)) {
-      // A collapsing dt is announced when it first happens, then at each doubling of the count.
-      say(
-          format("Warning: dt raised to DtMin %.3g s at step %lld (t %.6g s), %llu time%s so far: "
-                 "the CFL, force or "
-                 "viscous limit asks for less (max |a| %.4g m/s^2); the run goes on with DtMin",
-                 dt_rule_.dt_min, static_cast<long long>(step_ + 1), time_,
-                 static_cast<unsigned long long>(dt_clamped_), dt_clamped_ == 1 ? "" : "s",
-                 static_cast<double>(derivatives_.max_ace)));
-      clamped_reported = dt_clamped_;
-    }
+    warn_dt_clamped(log ? &*log : nullptr, clamped_reported);
     time_ += dt;
     ++step_;
     particle_steps += particles_now;

@@ -101,6 +101,8 @@ class Simulation {
   void announce(class RunLog* log, std::uint64_t particles_at_start, int threads);
   std::uint64_t exclude_step(class RunLog* log, class PartWriter& parts);
   void report(class RunLog* log, const RunTotals& totals);
+  /// The warning of a dt raised to DtMin: at the first time, then at each doubling of the count.
+  void warn_dt_clamped(class RunLog* log, std::uint64_t& reported) const;
   void write_checkpoint_now();
   void maybe_rebalance(class RunLog* log);
   CellGrid local_grid(std::span<const double> pos) const;  ///< sub-grid around these positions
