@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "kernels/cubic_spline.hpp"
+#include "kernels/kernel_dispatch.hpp"
 #include "kernels/wendland.hpp"
 
 namespace sph {
@@ -27,24 +28,6 @@ void check_settings(const SampleSettings& s) {
   if (!(s.h > 0.0) || !std::isfinite(s.h)) {
     throw Error("sampling: the smoothing length h = " + std::to_string(s.h) +
                 " must be positive and finite");
-  }
-}
-
-/// Calls f(kernel) with the evaluator in double of the settings' kernel and dimension: the
-/// one dispatch point.
-template <class F>
-void with_kernel(const SampleSettings& s, F&& f) {
-  const bool wendland = s.kernel == KernelKind::kWendland;
-  if (s.dim == 2) {
-    if (wendland) {
-      f(WendlandKernel<2, double>(s.h));
-    } else {
-      f(CubicSplineKernel<2, double>(s.h));
-    }
-  } else if (wendland) {
-    f(WendlandKernel<3, double>(s.h));
-  } else {
-    f(CubicSplineKernel<3, double>(s.h));
   }
 }
 
@@ -174,7 +157,8 @@ void sample_points(const ParticleSpans& particles, const BasicCellList<Index>& c
                 std::to_string(points.size()) + " points");
   }
   const auto n = static_cast<std::int64_t>(points.size());
-  with_kernel(settings, [&](const auto& kernel) {
+  const bool cubic = settings.kernel == KernelKind::kCubicSpline;
+  with_kernel<double>(settings.dim, cubic, settings.h, [&](const auto& kernel) {
 #pragma omp parallel if (n > 16)
     {
       std::vector<Contribution> found;

@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "kernels/cubic_spline.hpp"
+#include "kernels/kernel_dispatch.hpp"
 #include "kernels/tait_eos.hpp"
 #include "kernels/wendland.hpp"
 #include "solver/physics/interactor.hpp"
@@ -121,22 +122,16 @@ std::unique_ptr<Interactor> with_viscosity(const CaseDef& c, const PhysicsConsta
   return with_diffusion<Shift, Dim, Kernel, LaminarViscosity>(ddt, pc, h, eos, sh);
 }
 
-template <bool Shift, int Dim>
-std::unique_ptr<Interactor> with_kernel(const CaseDef& c, const PhysicsConstants& pc, double h,
-                                        const TaitEos& eos) {
-  if (c.parameters.kernel == 1)
-    return with_viscosity<Shift, Dim, CubicSplineKernel<Dim, float>>(c, pc, h, eos);
-  return with_viscosity<Shift, Dim, WendlandKernel<Dim, float>>(c, pc, h, eos);
-}
-
 /// The instantiations for one value of Shift (each in its own translation unit: the
 /// instantiations compile in parallel).
 template <bool Shift>
 std::unique_ptr<Interactor> make_interactor_for(const CaseDef& c, const ResolvedConstants& k) {
   const PhysicsConstants pc = physics_constants(c, k);
   const TaitEos eos{k.rho0, k.b, k.gamma};
-  if (k.dim == 2) return with_kernel<Shift, 2>(c, pc, k.h, eos);
-  return with_kernel<Shift, 3>(c, pc, k.h, eos);
+  return with_kernel<float>(k.dim, c.parameters.kernel == 1, k.h, [&](auto kernel) {
+    using Kernel = decltype(kernel);
+    return with_viscosity<Shift, Kernel::dim, Kernel>(c, pc, k.h, eos);
+  });
 }
 
 std::unique_ptr<Interactor> make_shifting_interactor(const CaseDef& c, const ResolvedConstants& k);

@@ -7,6 +7,7 @@
 #include "core/error.hpp"
 
 #include "kernels/cubic_spline.hpp"
+#include "kernels/kernel_dispatch.hpp"
 #include "kernels/wendland.hpp"
 
 namespace sph::solver {
@@ -449,29 +450,19 @@ std::uint64_t mdbc_no_penetration(ParticleState& s, const CellList& cells,
     throw Error("the no-penetration condition needs the normal of every row the cell list holds (" +
                 std::to_string(s.pos.size() / 3) + " rows, " + std::to_string(s.normal.size() / 3) +
                 " normals): the halo must carry them (Halo::carry)");
-  if (settings.dim == 2)
-    return settings.cubic ? no_penetration<CubicSplineKernel<2, double>>(
-                                s, cells, row_of_sorted, targets, settings, verlet, scratch)
-                          : no_penetration<WendlandKernel<2, double>>(
-                                s, cells, row_of_sorted, targets, settings, verlet, scratch);
-  return settings.cubic ? no_penetration<CubicSplineKernel<3, double>>(
-                              s, cells, row_of_sorted, targets, settings, verlet, scratch)
-                        : no_penetration<WendlandKernel<3, double>>(
-                              s, cells, row_of_sorted, targets, settings, verlet, scratch);
+  return with_kernel<double>(settings.dim, settings.cubic, settings.h, [&](auto kernel) {
+    return no_penetration<decltype(kernel)>(s, cells, row_of_sorted, targets, settings, verlet,
+                                            scratch);
+  });
 }
 
 double mdbc_density(const MdbcSettings& s, const double* xb, const double* xg,
                     std::span<const double> xj, std::span<const float> rhoj, float current,
                     int* how) {
-  if (s.dim == 2)
-    return s.cubic ? density_from_lists<2>(s, CubicSplineKernel<2, double>(s.h), xb, xg, xj, rhoj,
-                                           current, how)
-                   : density_from_lists<2>(s, WendlandKernel<2, double>(s.h), xb, xg, xj, rhoj,
-                                           current, how);
-  return s.cubic ? density_from_lists<3>(s, CubicSplineKernel<3, double>(s.h), xb, xg, xj, rhoj,
-                                         current, how)
-                 : density_from_lists<3>(s, WendlandKernel<3, double>(s.h), xb, xg, xj, rhoj,
-                                         current, how);
+  return with_kernel<double>(s.dim, s.cubic, s.h, [&](const auto& kernel) {
+    return density_from_lists<std::decay_t<decltype(kernel)>::dim>(s, kernel, xb, xg, xj, rhoj,
+                                                                   current, how);
+  });
 }
 
 namespace {
@@ -481,15 +472,11 @@ MdbcCount correct_with(ParticleState& s, const CellList& cells,
                        std::span<const std::uint32_t> row_of_sorted,
                        std::span<const std::uint32_t> targets, const MdbcSettings& set,
                        ScratchArena& scratch, std::span<const float> wall_vel) {
-  if (set.dim == 2)
-    return set.cubic ? correct<2, CubicSplineKernel<2, double>, Slip>(
-                           s, cells, row_of_sorted, targets, set, scratch, wall_vel)
-                     : correct<2, WendlandKernel<2, double>, Slip>(s, cells, row_of_sorted, targets,
-                                                                   set, scratch, wall_vel);
-  return set.cubic ? correct<3, CubicSplineKernel<3, double>, Slip>(s, cells, row_of_sorted,
-                                                                    targets, set, scratch, wall_vel)
-                   : correct<3, WendlandKernel<3, double>, Slip>(s, cells, row_of_sorted, targets,
-                                                                 set, scratch, wall_vel);
+  return with_kernel<double>(set.dim, set.cubic, set.h, [&](auto kernel) {
+    using Kernel = decltype(kernel);
+    return correct<Kernel::dim, Kernel, Slip>(s, cells, row_of_sorted, targets, set, scratch,
+                                              wall_vel);
+  });
 }
 
 }  // namespace
@@ -516,17 +503,7 @@ void mdbc_velocity(const MdbcSettings& s, const double* xg, const float* normal,
     }
     slip_velocity(s.slip_mode, sum_w, sv, sum_w < s.threshold, wall_vel, normal, out);
   };
-  if (s.dim == 2) {
-    if (s.cubic)
-      sums(CubicSplineKernel<2, double>(s.h));
-    else
-      sums(WendlandKernel<2, double>(s.h));
-  } else {
-    if (s.cubic)
-      sums(CubicSplineKernel<3, double>(s.h));
-    else
-      sums(WendlandKernel<3, double>(s.h));
-  }
+  with_kernel<double>(s.dim, s.cubic, s.h, sums);
 }
 
 MdbcCount mdbc_correct(ParticleState& s, const CellList& cells,
