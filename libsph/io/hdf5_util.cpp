@@ -245,6 +245,24 @@ void write_rows(hid_t loc, const Column& column, hid_t file_type, Rows rows, con
   check(dset.close(), "cannot close" + what);
 }
 
+ElementTypes element_types(ElementType t) {
+  switch (t) {
+    case ElementType::kF64:
+      return {H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE, {H5T_FLOAT, false, 8}};
+    case ElementType::kF32:
+      return {H5T_NATIVE_FLOAT, H5T_IEEE_F32LE, {H5T_FLOAT, false, 4}};
+    case ElementType::kU64:
+      return {H5T_NATIVE_UINT64, H5T_STD_U64LE, {H5T_INTEGER, true, 8}};
+    case ElementType::kU32:
+      return {H5T_NATIVE_UINT32, H5T_STD_U32LE, {H5T_INTEGER, true, 4}};
+    case ElementType::kU16:
+      return {H5T_NATIVE_UINT16, H5T_STD_U16LE, {H5T_INTEGER, true, 2}};
+    case ElementType::kU8:
+      break;
+  }
+  return {H5T_NATIVE_UINT8, H5T_STD_U8LE, {H5T_INTEGER, true, 1}};
+}
+
 template <class T>
 void read_rows(hid_t loc, const Column& column, Expect expect, Rows rows, std::vector<T>& out,
                const IoComm& comm, const std::string& where) {

@@ -21,6 +21,7 @@
 
 #include "core/error.hpp"
 #include "io/io_comm.hpp"
+#include "io/particle_arrays.hpp"
 
 namespace sph::h5 {
 
@@ -132,6 +133,15 @@ struct Expect {
   bool is_unsigned;
   std::size_t max_size;
 };
+
+/// HDF5's view of an element type: in memory, in the file (little-endian), and what a dataset
+/// read back into it may hold.
+struct ElementTypes {
+  hid_t mem;
+  hid_t file;
+  Expect expect;
+};
+ElementTypes element_types(ElementType t);
 
 /// Reads this rank's rows `rows` of dataset `column` into `out` (count x cols values), after
 /// checking that it exists, has rank 1 (cols 1) or 2 with `rows.total` rows of `cols` values,

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace sph {
@@ -12,6 +13,24 @@ namespace sph {
 enum class ParticleType : std::uint8_t { kFixed = 0, kMoving = 1, kFloating = 2, kFluid = 3 };
 inline constexpr int kParticleTypeCount = 4;
 const char* particle_type_name(ParticleType t);
+
+/// The element types of the datasets a particle file may hold beyond its columns.
+enum class ElementType { kF64, kF32, kU64, kU32, kU16, kU8 };
+
+/// The ElementType of a C++ element type.
+template <class T>
+constexpr ElementType element_type_of() {
+  if constexpr (std::is_same_v<T, double>) return ElementType::kF64;
+  if constexpr (std::is_same_v<T, float>) return ElementType::kF32;
+  if constexpr (std::is_same_v<T, std::uint64_t>) return ElementType::kU64;
+  if constexpr (std::is_same_v<T, std::uint32_t>) return ElementType::kU32;
+  if constexpr (std::is_same_v<T, std::uint16_t>) return ElementType::kU16;
+  if constexpr (std::is_same_v<T, std::uint8_t>) return ElementType::kU8;
+  static_assert(std::is_same_v<T, double> || std::is_same_v<T, float> ||
+                    std::is_same_v<T, std::uint64_t> || std::is_same_v<T, std::uint32_t> ||
+                    std::is_same_v<T, std::uint16_t> || std::is_same_v<T, std::uint8_t>,
+                "no ElementType for this type");
+}
 
 /// Root attributes of a particle file (docs/FORMATS.md).
 struct ParticleFileHeader {

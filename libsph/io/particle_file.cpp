@@ -160,25 +160,6 @@ void write_header(hid_t file, const ParticleFileHeader& h) {
     write_attribute(file, name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 0, &value);
 }
 
-/// Memory and file (little-endian) types of an extra column's elements.
-std::pair<hid_t, hid_t> extra_types(ExtraColumn::Type t) {
-  switch (t) {
-    case ExtraColumn::Type::kF64:
-      return {H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE};
-    case ExtraColumn::Type::kF32:
-      return {H5T_NATIVE_FLOAT, H5T_IEEE_F32LE};
-    case ExtraColumn::Type::kU64:
-      return {H5T_NATIVE_UINT64, H5T_STD_U64LE};
-    case ExtraColumn::Type::kU32:
-      return {H5T_NATIVE_UINT32, H5T_STD_U32LE};
-    case ExtraColumn::Type::kU16:
-      return {H5T_NATIVE_UINT16, H5T_STD_U16LE};
-    case ExtraColumn::Type::kU8:
-      return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
-  }
-  return {H5T_NATIVE_UINT8, H5T_STD_U8LE};
-}
-
 void write_contents(const std::string& temporary, const ParticleFileHeader& h,
                     const ParticleArrays& a, std::uint64_t offset, bool ids64, bool with_normal,
                     std::span<const ExtraColumn> extra, const IoComm& comm) {
@@ -206,8 +187,8 @@ void write_contents(const std::string& temporary, const ParticleFileHeader& h,
     h5::write_rows(file.get(), {"normal", H5T_NATIVE_FLOAT, 3}, H5T_IEEE_F32LE, rows,
                    a.normal.data(), comm);
   for (const ExtraColumn& c : extra) {
-    const auto [mem, stored] = extra_types(c.type);
-    h5::write_rows(file.get(), {c.name.c_str(), mem, c.width}, stored, rows, c.data, comm);
+    const h5::ElementTypes t = h5::element_types(c.type);
+    h5::write_rows(file.get(), {c.name.c_str(), t.mem, c.width}, t.file, rows, c.data, comm);
   }
   check(file.close(), "cannot finish the file (disk full?)");
 }

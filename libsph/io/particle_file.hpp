@@ -26,9 +26,8 @@ RowSlab even_slab(std::uint64_t total, int rank, int ranks);
 /// A dataset written beside the particle columns: this rank's rows of it, `width` values a row
 /// of element type `type`, at `data` (as many rows as the particle slab).
 struct ExtraColumn {
-  enum class Type { kF64, kF32, kU64, kU32, kU16, kU8 };
   std::string name;
-  Type type = Type::kF32;
+  ElementType type = ElementType::kF32;
   int width = 1;
   const void* data = nullptr;
 };

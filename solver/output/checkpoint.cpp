@@ -39,47 +39,6 @@ std::vector<std::uint64_t> id_order(const ParticleState& s) {
   return order;
 }
 
-/// HDF5 types of a field's elements: in memory, in the file (little-endian), and what a
-/// dataset read back may hold.
-template <class T>
-struct H5Types;
-template <>
-struct H5Types<double> {
-  static hid_t mem() { return H5T_NATIVE_DOUBLE; }
-  static hid_t file() { return H5T_IEEE_F64LE; }
-  static constexpr h5::Expect expect{H5T_FLOAT, false, 8};
-};
-template <>
-struct H5Types<float> {
-  static hid_t mem() { return H5T_NATIVE_FLOAT; }
-  static hid_t file() { return H5T_IEEE_F32LE; }
-  static constexpr h5::Expect expect{H5T_FLOAT, false, 4};
-};
-template <>
-struct H5Types<std::uint64_t> {
-  static hid_t mem() { return H5T_NATIVE_UINT64; }
-  static hid_t file() { return H5T_STD_U64LE; }
-  static constexpr h5::Expect expect{H5T_INTEGER, true, 8};
-};
-template <>
-struct H5Types<std::uint32_t> {
-  static hid_t mem() { return H5T_NATIVE_UINT32; }
-  static hid_t file() { return H5T_STD_U32LE; }
-  static constexpr h5::Expect expect{H5T_INTEGER, true, 4};
-};
-template <>
-struct H5Types<std::uint16_t> {
-  static hid_t mem() { return H5T_NATIVE_UINT16; }
-  static hid_t file() { return H5T_STD_U16LE; }
-  static constexpr h5::Expect expect{H5T_INTEGER, true, 2};
-};
-template <>
-struct H5Types<std::uint8_t> {
-  static hid_t mem() { return H5T_NATIVE_UINT8; }
-  static hid_t file() { return H5T_STD_U8LE; }
-  static constexpr h5::Expect expect{H5T_INTEGER, true, 1};
-};
-
 /// The fields with a dataset of their own in the checkpoint (role kCheckpoint), by Field:
 /// whether each is allocated.
 using HistoryFlags = std::array<bool, kFieldCount>;
@@ -179,8 +138,8 @@ void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64
     if constexpr ((def.roles & kCheckpoint) != 0) {
       if (!history[static_cast<int>(def.field)]) return;
       std::vector<T> scratch;
-      h5::write_rows(file, {field_name(def.field), H5Types<T>::mem(), def.width},
-                     H5Types<T>::file(), rows,
+      const h5::ElementTypes t = h5::element_types(element_type_of<T>());
+      h5::write_rows(file, {field_name(def.field), t.mem, def.width}, t.file, rows,
                      in_id_order<T, def.width>(v, order, in_order, scratch), comm);
     }
   });
@@ -215,7 +174,8 @@ void read_extras(hid_t file, Checkpoint& c, h5::Rows rows, const IoComm& comm) {
     if constexpr ((def.roles & kCheckpoint) != 0) {
       const char* name = field_name(def.field);
       if (s.has(def.field) || !h5::exists(file, name)) return;
-      h5::read_rows(file, {name, H5Types<T>::mem(), def.width}, H5Types<T>::expect, rows, v, comm);
+      const h5::ElementTypes t = h5::element_types(element_type_of<T>());
+      h5::read_rows(file, {name, t.mem, def.width}, t.expect, rows, v, comm);
       s.set_has(def.field, true);
     }
   });

@@ -166,28 +166,13 @@ void PartWriter::write_rows(int index, double time, std::int64_t step, const Par
   update_index();
 }
 
-namespace {
-template <class T>
-constexpr ExtraColumn::Type extra_type() {
-  if constexpr (std::is_same_v<T, double>) return ExtraColumn::Type::kF64;
-  if constexpr (std::is_same_v<T, float>) return ExtraColumn::Type::kF32;
-  if constexpr (std::is_same_v<T, std::uint64_t>) return ExtraColumn::Type::kU64;
-  if constexpr (std::is_same_v<T, std::uint32_t>) return ExtraColumn::Type::kU32;
-  if constexpr (std::is_same_v<T, std::uint16_t>) return ExtraColumn::Type::kU16;
-  if constexpr (std::is_same_v<T, std::uint8_t>) return ExtraColumn::Type::kU8;
-  static_assert(std::is_same_v<T, double> || std::is_same_v<T, float> ||
-                std::is_same_v<T, std::uint64_t> || std::is_same_v<T, std::uint32_t> ||
-                std::is_same_v<T, std::uint16_t> || std::is_same_v<T, std::uint8_t>);
-}
-}  // namespace
-
 std::vector<ExtraColumn> part_columns(const ParticleState& s) {
   std::vector<ExtraColumn> columns;
   for_each_field(s, [&](auto def, const auto& v) {
     using T = typename decltype(def)::type;
     if constexpr ((def.roles & kPart) != 0 && (def.roles & kFileColumn) == 0) {
       if (s.has(def.field))
-        columns.push_back({field_name(def.field), extra_type<T>(), def.width, v.data()});
+        columns.push_back({field_name(def.field), element_type_of<T>(), def.width, v.data()});
     }
   });
   return columns;

@@ -201,7 +201,8 @@ RecordLayout Halo::layout(const ParticleState& s, bool full) const {
 void Halo::post(const ParticleState& s, bool full) {
   requests_.clear();
   if (size_ == 1) return;
-  const RecordLayout l = layout(s, full);
+  layout_ = layout(s, full);
+  const RecordLayout& l = layout_;
   const std::size_t record = l.bytes;
   send_buf_.resize(send_total_ * record);
   recv_buf_.resize(recv_total_ * record);
@@ -249,7 +250,7 @@ double Halo::finish_full(ParticleState& s) {
   requests_.clear();
   const double waited = wait.seconds();
   // The fields with halo rows span them (those not sent read zero), then the records fill them.
-  const RecordLayout l = layout(s, true);
+  const RecordLayout& l = layout_;  // that of the full exchange posted last
   const std::size_t n = s.owned + recv_total_;
   for_each_field(s, [&](auto def, auto& v) {
     if (l.holds(def.field) || (def.roles & kHaloRows) != 0) v.resize(def.width * n);
@@ -265,7 +266,7 @@ double Halo::finish_refresh(ParticleState& s) {
     MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
   requests_.clear();
   const double waited = wait.seconds();
-  const RecordLayout l = layout(s, false);
+  const RecordLayout& l = layout_;  // that of the refresh posted last
   for (std::size_t k = 0; k < recv_total_; ++k)
     l.unpack(s, s.owned + k, recv_buf_.data() + k * l.bytes);
   return waited;

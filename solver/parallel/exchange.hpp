@@ -99,6 +99,7 @@ class Halo {
   const std::vector<int>& foreign_ranks(std::uint64_t block, Decomposition& d);
   void post(const ParticleState& s, bool full);
   RecordLayout layout(const ParticleState& s, bool full) const;
+  RecordLayout layout_;  ///< the records of the exchange posted last
 };
 
 /// The owned particles of `s`, with the fields it holds whose roles meet `roles` (kMigrated:
