@@ -9,12 +9,27 @@ add_library(solver_core STATIC
   physics/shifting.cpp
   integrate/integrators.cpp
   run/simulation.cpp
+  run/run.cpp
+  run/run_summary.cpp
   run/exclusion.cpp
+  # the step modules: one feature each (solver/run/step_module.hpp)
+  modules/modules.cpp
+  modules/fault.cpp
+  modules/mdbc.cpp
+  modules/sps.cpp
+  modules/trace.cpp
+  modules/gauges.cpp
+  modules/shifting.cpp
+  modules/motion.cpp
+  modules/damping.cpp
+  modules/exclusion.cpp
+  modules/balance.cpp
   # parallel: decomposition (Zoltan HSFC), migration, halo, redistribution by id
   parallel/decomposition.cpp
   parallel/exchange.cpp
   parallel/ranks.cpp
   parallel/load_balancer.cpp
+  parallel/pass_executor.cpp
   # gauges: swl and velocity gauges during the run (libsph/sampling)
   gauges/gauges.cpp
   # output: parts, parts.xdmf, excluded.h5 (its table: libsph io/excluded_file), checkpoint,

@@ -113,4 +113,14 @@ using CellList64 = BasicCellList<std::uint64_t>;
 extern template class BasicCellList<std::uint32_t>;
 extern template class BasicCellList<std::uint64_t>;
 
+/// Which particles a pass computes. The loop sees the particles in the sorted order of the
+/// cell list (hot arrays by sorted position); `row_of_sorted` maps a sorted position to its
+/// state row (empty: the same), `targets` lists the sorted positions to compute (empty: all of
+/// them). With halos, a rank's border pass runs over a list of owned and halo particles and
+/// computes only the owned ones.
+struct PassRows {
+  std::span<const std::uint32_t> row_of_sorted;
+  std::span<const std::uint32_t> targets;
+};
+
 }  // namespace sph

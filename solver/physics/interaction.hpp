@@ -47,16 +47,6 @@ struct InteractionCount {
   std::uint64_t pairs = 0;
 };
 
-/// Which particles a pass computes. The loop sees the particles in the sorted order of the
-/// cell list (hot arrays by sorted position); `row_of_sorted` maps a sorted position to its
-/// state row (empty: the same), `targets` lists the sorted positions to compute (empty: all of
-/// them). With halos, a rank's border pass runs over a list of owned and halo particles and
-/// computes only the owned ones.
-struct PassRows {
-  std::span<const std::uint32_t> row_of_sorted;
-  std::span<const std::uint32_t> targets;
-};
-
 /// One thread's candidates within the support of the particle at hand: sorted positions and
 /// separations x_a - x_b (float, relative to the grid origin) and r^2, in candidate order,
 /// then (stage_records) their records' fields, one array per field of NeighbourRecord.

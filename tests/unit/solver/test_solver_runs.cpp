@@ -9,6 +9,7 @@
 #include <fstream>
 #include <iterator>
 
+#include "core/error.hpp"
 #include "solver_helpers.hpp"
 
 namespace sph {
