@@ -4,6 +4,7 @@ add_library(solver_core STATIC
   state/particle_state.cpp
   state/trace_field.cpp
   physics/interactor.cpp
+  physics/materials.cpp
   physics/interactor_shift.cpp
   physics/mdbc.cpp
   physics/shifting.cpp

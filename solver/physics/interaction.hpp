@@ -5,9 +5,11 @@
 // compressible SPH with dynamic boundaries, the DualSPHysics formulation:
 //   drho_a/dt = sum_b m_b v_ab . grad_a W_ab  +  D_a                                  (continuity)
 //   dv_a/dt   = -sum_b m_b (P_a + P_b) / (rho_a rho_b) grad_a W_ab + viscosity + g     (momentum)
-// with grad_a W_ab = f(r) r_ab. Boundary particles (dynamic boundary condition, Crespo et al.
-// 2007) obey continuity with the fluid around them and keep their positions;
-// boundary-boundary pairs do not interact. With shifting (Shift) each fluid particle also sums
+// with grad_a W_ab = f(r) r_ab, m_b and P_b from b's material (solver/physics/materials.hpp).
+// Boundary particles (dynamic boundary condition, Crespo et al. 2007) obey continuity with the
+// fluid around them and keep their positions; boundary-boundary pairs do not interact; a
+// boundary particle of an accelerated material (a floating body's) also gets the fluid's force
+// per unit mass, gravity excluded. With shifting (Shift) each fluid particle also sums
 // grad C and div r for its shift (solver/physics/shifting.hpp) into Derivatives::shift.
 //
 // Speed: for each particle a first pass over its contiguous neighbour ranges keeps the
@@ -71,39 +73,40 @@ struct NeighbourBuffer {
 };
 
 /// Copies the records of the buffer's first k candidates into its field arrays, in candidate
-/// order. With AVX2, eight records at a time: two 16-byte loads each and an 8 x 8 transpose
-/// in registers (16 shuffles), in place of a gather per field and neighbour. The last block
-/// reads the records of `pad` (any valid row) for the entries past k, which no one reads.
+/// order. With AVX2, eight records at a time and eight fields at a time: two 16-byte loads per
+/// record and group and an 8 x 8 transpose in registers (16 shuffles), in place of a gather per
+/// field and neighbour; a record of more than eight floats (a multiple of eight) takes one
+/// transpose per group of eight. The last block reads the records of `pad` (any valid row) for
+/// the entries past k, which no one reads.
 inline void stage_records(const NeighbourRecord* __restrict rec, NeighbourBuffer& buf,
                           std::size_t k, std::uint32_t pad) {
   std::uint32_t* __restrict nb = buf.index.data();
-#if defined(__AVX2__)
-  static_assert(NeighbourBuffer::kFields == 8 && NeighbourBuffer::kSlack >= 8);
-  _mm256_storeu_si256(reinterpret_cast<__m256i*>(nb + k), _mm256_set1_epi32(static_cast<int>(pad)));
-  float* __restrict out[8];
-  for (int c = 0; c < 8; ++c) out[c] = buf.field[c].data();
+  constexpr int fields = NeighbourBuffer::kFields;
   const float* base = reinterpret_cast<const float*>(rec);
+#if defined(__AVX2__)
+  static_assert(fields % 8 == 0 && NeighbourBuffer::kSlack >= 8);
+  _mm256_storeu_si256(reinterpret_cast<__m256i*>(nb + k), _mm256_set1_epi32(static_cast<int>(pad)));
+  float* __restrict out[fields];
+  for (int c = 0; c < fields; ++c) out[c] = buf.field[c].data();
   for (std::size_t j = 0; j < k; j += 8) {
     // Records q and q + 4 share a register: lanes 0-3 from the one, 4-7 from the other.
-    const auto row = [&](int q, int half) {
+    const auto row = [&](int q, int at) {
       return _mm256_insertf128_ps(
-          _mm256_castps128_ps256(_mm_load_ps(base + 8 * std::size_t{nb[j + q]} + half)),
-          _mm_load_ps(base + 8 * std::size_t{nb[j + q + 4]} + half), 1);
+          _mm256_castps128_ps256(_mm_load_ps(base + fields * std::size_t{nb[j + q]} + at)),
+          _mm_load_ps(base + fields * std::size_t{nb[j + q + 4]} + at), 1);
     };
-    for (int half = 0; half < 8; half += 4) {
-      const __m256 a0 = row(0, half), a1 = row(1, half), a2 = row(2, half), a3 = row(3, half);
+    for (int at = 0; at < fields; at += 4) {
+      const __m256 a0 = row(0, at), a1 = row(1, at), a2 = row(2, at), a3 = row(3, at);
       const __m256 u0 = _mm256_unpacklo_ps(a0, a1), u1 = _mm256_unpackhi_ps(a0, a1);
       const __m256 u2 = _mm256_unpacklo_ps(a2, a3), u3 = _mm256_unpackhi_ps(a2, a3);
-      _mm256_storeu_ps(out[half + 0] + j, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(1, 0, 1, 0)));
-      _mm256_storeu_ps(out[half + 1] + j, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(3, 2, 3, 2)));
-      _mm256_storeu_ps(out[half + 2] + j, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(1, 0, 1, 0)));
-      _mm256_storeu_ps(out[half + 3] + j, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(3, 2, 3, 2)));
+      _mm256_storeu_ps(out[at + 0] + j, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(1, 0, 1, 0)));
+      _mm256_storeu_ps(out[at + 1] + j, _mm256_shuffle_ps(u0, u2, _MM_SHUFFLE(3, 2, 3, 2)));
+      _mm256_storeu_ps(out[at + 2] + j, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(1, 0, 1, 0)));
+      _mm256_storeu_ps(out[at + 3] + j, _mm256_shuffle_ps(u1, u3, _MM_SHUFFLE(3, 2, 3, 2)));
     }
   }
 #else
   (void)pad;
-  const float* base = reinterpret_cast<const float*>(rec);
-  constexpr int fields = NeighbourBuffer::kFields;
   for (std::size_t j = 0; j < k; ++j)
     for (int c = 0; c < fields; ++c) buf.field[c][j] = base[fields * std::size_t{nb[j]} + c];
 #endif
@@ -235,9 +238,12 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
   const float* __restrict y = hp.y.data();
   const float* __restrict z = hp.z.data();
   const NeighbourRecord* __restrict rec = hp.rec.data();
-  // A neighbour's mass and fluid flag follow from its boundary flag (exact selects): two
-  // fields fewer in its record.
-  const float mass_fluid = c.mass_fluid, mass_bound = c.mass_bound;
+  // A neighbour's mass is its material's, negative for a non-fluid particle: the mass and the
+  // boundary flag from one field (|m| and the sign, exact).
+  // Non-fluid particles of an accelerated material (a floating body's): flags by sorted
+  // position, or none.
+  const std::uint8_t* __restrict accelerated =
+      hp.accelerated.empty() ? nullptr : hp.accelerated.data();
   // SPS viscosity: tau / rho of the neighbours (zero for boundary particles).
   const float* __restrict t0 = Viscosity::kSps ? hp.tau[0].data() : nullptr;
   const float* __restrict t1 = Viscosity::kSps ? hp.tau[1].data() : nullptr;
@@ -260,7 +266,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       const std::size_t a = targets ? targets[ai] : static_cast<std::size_t>(ai);
       const std::size_t row = row_of ? row_of[a] : a;
       const NeighbourRecord self = rec[a];
-      const bool a_bound = self.bound != 0.0f;
+      const bool a_bound = self.mass < 0.0f;
       const float xa = x[a], ya = y[a], za = z[a];
       const float vxa = self.vx, vya = self.vy, vza = self.vz;
       const float rho_a = self.rho, press_a = self.press, inv_rho_a = self.inv_rho;
@@ -305,7 +311,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       const float* __restrict rho = buf.field[F::kRho].data();
       const float* __restrict press = buf.field[F::kPress].data();
       const float* __restrict inv_rho = buf.field[F::kInvRho].data();
-      const float* __restrict bound = buf.field[F::kBound].data();
+      const float* __restrict mass = buf.field[F::kMass].data();
       const float* __restrict shift_block = buf.field[F::kShiftBlock].data();
       pairs += k > 0 ? k - 1 : 0;  // less the particle itself
       if (a_bound) {
@@ -315,20 +321,57 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           const float dx = bdx[j], dz = bdz[j];
           const float dy = Dim == 3 ? bdy[j] : 0.0f;
           const float r2 = br2[j];
-          // Boundary neighbours drop out (f = 0), so the mass is the fluid's.
-          const float f = kernel.grad_factor(std::sqrt(r2)) * (1.0f - bound[j]);
+          // Boundary neighbours drop out (f = 0).
+          const float ms = mass[j], m = std::fabs(ms);
+          const float f = kernel.grad_factor(std::sqrt(r2)) * (ms < 0.0f ? 0.0f : 1.0f);
           const float dot =
               (vxa - vx[j]) * dx + (Dim == 3 ? (vya - vy[j]) * dy : 0.0f) + (vza - vz[j]) * dz;
-          float d = mass_fluid * f * dot;
+          float d = m * f * dot;
           if constexpr (Diffusion::kActive && Diffusion::kFull) {
-            d += diffusion.term(rho[j] - rho_a, dz, f * r2, 1.0f / (r2 + eta2),
-                                mass_fluid * inv_rho[j], 1.0f);
+            d += diffusion.term(rho[j] - rho_a, dz, f * r2, 1.0f / (r2 + eta2), m * inv_rho[j],
+                                1.0f);
           }
           drho += d;
         }
         out.drho[row] = drho;
         float* ace = out.ace.data() + 3 * row;
         ace[0] = ace[1] = ace[2] = 0;
+        if (!accelerated || !accelerated[a]) continue;
+        // A particle of an accelerated non-fluid material (a floating body's): the fluid's
+        // force on it per unit mass, gravity excluded, from the terms the fluid particles see
+        // for the same pair (a fluid-boundary pair: ViscoBoundFactor), so that m_a a_a from
+        // b is minus m_b a_b from a.
+        float bx = 0, by = 0, bz = 0;
+#pragma omp simd reduction(+ : bx, by, bz)
+        for (std::size_t j = 0; j < k; ++j) {
+          const float dx = bdx[j], dz = bdz[j];
+          const float dy = Dim == 3 ? bdy[j] : 0.0f;
+          const float r2 = br2[j];
+          const float ms = mass[j], m = std::fabs(ms);
+          const float f = kernel.grad_factor(std::sqrt(r2)) * (ms < 0.0f ? 0.0f : 1.0f);
+          const float dvx = vxa - vx[j], dvz = vza - vz[j];
+          const float dvy = Dim == 3 ? vya - vy[j] : 0.0f;
+          const float dot = dvx * dx + dvy * dy + dvz * dz;
+          const float rho_b = rho[j], inv_r2_eta2 = 1.0f / (r2 + eta2);
+          const float prs = -m * (press_a + press[j]) * (inv_rho_a * inv_rho[j]) * f;
+          const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, 1.0f);
+          const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, 1.0f);
+          bx += g * dx + v * dvx;
+          by += g * dy + v * dvy;
+          bz += g * dz + v * dvz;
+          if constexpr (Viscosity::kSps) {
+            const std::uint32_t b = nb[j];
+            const float frx = f * dx, fry = f * dy, frz = f * dz;
+            const float sxx = ta0 + t0[b], sxy = ta1 + t1[b], sxz = ta2 + t2[b];
+            const float syy = ta3 + t3[b], syz = ta4 + t4[b], szz = ta5 + t5[b];
+            bx += m * (sxx * frx + sxy * fry + sxz * frz);
+            by += m * (sxy * frx + syy * fry + syz * frz);
+            bz += m * (sxz * frx + syz * fry + szz * frz);
+          }
+        }
+        ace[0] = bx;
+        ace[1] = Dim == 3 ? by : 0.0f;
+        ace[2] = bz;
         continue;
       }
       float sgx = 0, sgy = 0, sgz = 0, sdiv = 0, sblock = 0;  // shifting
@@ -341,9 +384,9 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         const float dvx = vxa - vx[j], dvz = vza - vz[j];
         const float dvy = Dim == 3 ? vya - vy[j] : 0.0f;
         const float dot = dvx * dx + dvy * dy + dvz * dz;
-        const float bound_b = bound[j];
-        const float m = bound_b != 0.0f ? mass_bound : mass_fluid, rho_b = rho[j],
-                    inv_rho_b = inv_rho[j];
+        const float ms = mass[j];
+        const float bound_b = ms < 0.0f ? 1.0f : 0.0f;
+        const float m = std::fabs(ms), rho_b = rho[j], inv_rho_b = inv_rho[j];
         const float r2_eta2 = r2 + eta2;
         const float inv_r2_eta2 = 1.0f / r2_eta2;
         float d = m * f * dot;

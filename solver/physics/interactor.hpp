@@ -12,6 +12,7 @@
 #include "core/scratch_arena.hpp"
 #include "neighbour/cell_list.hpp"
 #include "solver/physics/interaction.hpp"
+#include "solver/physics/materials.hpp"
 
 namespace sph::solver {
 
@@ -44,7 +45,14 @@ class Interactor {
   /// loaded (release() first); `scratch` must outlive the interactor's use of it.
   virtual void share_scratch(ScratchArena& scratch) = 0;
   virtual const PhysicsConstants& constants() const = 0;
+  /// The materials the loop reads (MaterialTable::standard of the case's masses and equation
+  /// of state, then what features add). Changed only between passes (not while loaded).
+  MaterialTable& materials() { return materials_; }
+  const MaterialTable& materials() const { return materials_; }
   std::string kernel_name, viscosity_name, diffusion_name;
+
+ protected:
+  MaterialTable materials_;
 };
 
 /// The physics constants of a case, in the loop's precision.

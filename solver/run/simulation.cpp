@@ -27,6 +27,8 @@ void Simulation::load() {
   const std::optional<Checkpoint> restart = load_particles(run_);
   for (const auto& m : modules_) m->load(run_, restart ? &*restart : nullptr);
   drop_unclaimed_fields();
+  // Each particle's material, from its type and mk (after the modules have added theirs).
+  run_.interactor->materials().assign(run_.state);
   double reach = 0;
   for (const auto& m : modules_) reach = std::max(reach, m->reach(run_));
   set_up_decomposition(run_, reach);
@@ -34,12 +36,15 @@ void Simulation::load() {
   require_same_fields(run_.state, run_.comm);
   // The step's largest phase is the pass (the loop's arrays); the sort and the output take
   // less. Under MPI the halo rows add to it, and the arena grows in the first step.
-  run_.scratch.reserve(HotParticles::scratch_bytes(run_.state.owned, run_.derivatives.with_tau));
+  run_.scratch.reserve(
+      HotParticles::scratch_bytes(run_.state.owned, run_.derivatives.with_tau,
+                                  run_.interactor->materials().accelerates_non_fluid()));
   run_.particles = run_.peers.sum(run_.state.owned);
 }
 
 void Simulation::drop_unclaimed_fields() {
-  std::vector<Field> held = {Field::pos_prev, Field::vel_prev, Field::rho_prev};  // the history
+  // The integrator's history and the material index are the step's own.
+  std::vector<Field> held = {Field::pos_prev, Field::vel_prev, Field::rho_prev, Field::material};
   for (const auto& m : modules_)
     for (Field f : m->fields()) held.push_back(f);
   ParticleState& s = run_.state;

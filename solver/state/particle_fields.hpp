@@ -34,6 +34,9 @@ enum FieldRole : unsigned {
   X(type, std::uint8_t, 1, "type", kFileColumn | kPart | kMigrated | kHaloFull)                    \
   X(id, std::uint64_t, 1, "id", kFileColumn | kPart | kMigrated | kHaloFull)                       \
   X(mk, std::uint16_t, 1, "mk", kFileColumn | kPart | kMigrated | kHaloRows)                       \
+  /* The index into the material table (solver/physics/materials.hpp), from type and mk at         \
+     load: the pair loop reads every neighbour's, so it goes with the halo. */                     \
+  X(material, std::uint8_t, 1, "material", kMigrated | kHaloFull)                                  \
   /* Integrator history: Symplectic's start of step, Verlet's previous step. */                    \
   X(pos_prev, double, 3, "pos_prev", kMigrated | kCheckpoint)                                      \
   X(vel_prev, float, 3, "vel_prev", kMigrated | kCheckpoint)                                       \

@@ -165,7 +165,7 @@ TEST(Compaction, StagesTheRecordsOfTheKeptNeighboursInOrder) {
     stage_records(rec.data(), buf, k, 52);
     for (std::size_t j = 0; j < k; ++j) {
       const NeighbourRecord& r = rec[buf.index[j]];
-      const float want[8] = {r.vx, r.vy, r.vz, r.rho, r.press, r.inv_rho, r.bound, r.shift_block};
+      const float want[8] = {r.vx, r.vy, r.vz, r.rho, r.press, r.inv_rho, r.mass, r.shift_block};
       for (int f = 0; f < NeighbourBuffer::kFields; ++f)
         ASSERT_EQ(buf.field[f][j], want[f]) << "count " << k << " entry " << j << " field " << f;
     }

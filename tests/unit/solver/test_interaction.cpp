@@ -63,7 +63,11 @@ Derivatives run(ParticleState& s, const PhysicsConstants& c) {
   ScratchArena scratch;
   const ScratchArena::Scope loaded(scratch);
   HotParticles hot;
-  hot.fill(s, s.size(), {}, grid.origin, TestEos{c.b, c.rho0}, scratch);
+  const TestEos eos{c.b, c.rho0};
+  hot.fill(
+      s, s.size(), {}, grid.origin, [&eos](std::uint8_t, float rho) { return eos.pressure(rho); },
+      MaterialArrays::of(MaterialTable::standard(c.mass_fluid, c.mass_bound, c.rho0, c.b, 7)),
+      scratch);
   Derivatives d;
   if constexpr (Visc::kSps) {
     if (!s.has(Field::tau)) {

@@ -1,8 +1,11 @@
 // The whole interaction pass, as the solver dispatches it (make_interactor: every dimension x
 // kernel x viscosity x density diffusion x shifting mode), against a plain loop over all pairs
 // in double precision written from the formulas (docs/DESIGN.md, "Physics"), on a random cloud
-// of fluid over fixed and moving walls. Every row's acceleration, density rate, SPS stress and
-// shifting sums, and the pass's maxima, are compared.
+// of fluid over fixed and moving walls, with the standard materials and again with a second
+// fluid (its own mass and equation of state) and an accelerated floating body among the fluid
+// (solver/physics/materials.hpp). Every row's acceleration, density rate, SPS stress and
+// shifting sums, and the pass's maxima, are compared. Without walls, the forces between the
+// fluid and the body are equal and opposite: the pass conserves momentum.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +19,7 @@
 #include "case/case_def.hpp"
 #include "neighbour/cell_list.hpp"
 #include "solver/physics/interactor.hpp"
+#include "solver/physics/materials.hpp"
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
@@ -36,9 +40,14 @@ double h_of(int dim) {
   return dim == 2 ? 0.015 : 0.017;
 }
 
+/// The mk of the test's second fluid and of its floating body (with `materials`).
+constexpr std::uint16_t kBrineMk = 3, kBodyMk = 4;
+
 /// A jittered block of fluid over two wall layers and a wall column, some of whose particles
-/// move; random velocities, densities and (fluid) SPS stresses.
-ParticleState cloud(int dim, unsigned seed) {
+/// move (none with `walls` false); random velocities, densities and (fluid) SPS stresses. With
+/// `materials` a patch of the fluid is a second fluid (mk kBrineMk) and another a floating
+/// body moving as one (type kFloating, mk kBodyMk).
+ParticleState cloud(int dim, unsigned seed, bool materials = false, bool walls = true) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> jitter(-0.25 * kDp, 0.25 * kDp), vel(-0.5, 0.5),
       rho(995, 1008), wall_rho(998, 1004), stress(-2e-3, 2e-3);
@@ -47,32 +56,44 @@ ParticleState cloud(int dim, unsigned seed) {
   const int nx = dim == 2 ? 20 : 8, ny = dim == 2 ? 1 : 8, nz = dim == 2 ? 15 : 8;
   const double x0 = 0.1, y0 = dim == 2 ? 0.0 : 0.1, z0 = 0.1;
   std::uint64_t id = 0;
-  const auto add = [&](double x, double y, double z, ParticleType t) {
+  const auto add = [&](double x, double y, double z, ParticleType t, std::uint16_t mk = 0) {
     s.pos.insert(s.pos.end(), {x, y, z});
     const bool fluid = t == ParticleType::kFluid;
-    const double vx = fluid ? vel(rng) : t == ParticleType::kMoving ? 0.2 : 0.0;
+    const bool rigid = t == ParticleType::kMoving || t == ParticleType::kFloating;
+    const double vx = fluid ? vel(rng) : rigid ? 0.2 : 0.0;
     const double vy = dim == 3 && fluid ? vel(rng) : 0.0;
-    const double vz = fluid ? vel(rng) : t == ParticleType::kMoving ? 0.1 : 0.0;
+    const double vz = fluid ? vel(rng) : rigid ? 0.1 : 0.0;
     s.vel.insert(s.vel.end(),
                  {static_cast<float>(vx), static_cast<float>(vy), static_cast<float>(vz)});
     s.rho.push_back(static_cast<float>(fluid ? rho(rng) : wall_rho(rng)));
     s.type.push_back(static_cast<std::uint8_t>(t));
     s.id.push_back(id++);
-    s.mk.push_back(fluid ? 1 : 2);
+    s.mk.push_back(mk != 0 ? mk : fluid ? 1 : 2);
     for (int c = 0; c < 6; ++c) s.tau.push_back(fluid ? static_cast<float>(stress(rng)) : 0.0f);
   };
-  for (int k = 1; k <= 2; ++k)  // two wall layers under the fluid, and one column beside it
+  for (int k = 1; walls && k <= 2; ++k)  // two wall layers under the fluid, one column beside it
     for (int j = 0; j < ny; ++j)
       for (int i = -2; i < nx; ++i)
         add(x0 + i * kDp, y0 + j * kDp, z0 - k * kDp,
             i % 3 == 0 ? ParticleType::kMoving : ParticleType::kFixed);
-  for (int j = 0; j < ny; ++j)
+  for (int j = 0; walls && j < ny; ++j)
     for (int m = 0; m < nz; ++m) add(x0 - kDp, y0 + j * kDp, z0 + m * kDp, ParticleType::kFixed);
   for (int m = 0; m < nz; ++m)
     for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        add(x0 + i * kDp + jitter(rng), dim == 2 ? 0.0 : y0 + j * kDp + jitter(rng),
-            z0 + m * kDp + jitter(rng), ParticleType::kFluid);
+      for (int i = 0; i < nx; ++i) {
+        const double x = x0 + i * kDp, y = dim == 2 ? 0.0 : y0 + j * kDp, z = z0 + m * kDp;
+        // The body: a block of 3 (x) by 3 (z) (by 3 in y) on the lattice; the second fluid
+        // beside it.
+        const bool body =
+            materials && i >= 3 && i < 6 && m >= 4 && m < 7 && (dim == 2 || (j >= 2 && j < 5));
+        const bool brine = materials && i < 3 && m < 4;
+        if (body) {
+          add(x, y, z, ParticleType::kFloating, kBodyMk);
+        } else {
+          add(x + jitter(rng), dim == 2 ? 0.0 : y + jitter(rng), z + jitter(rng),
+              ParticleType::kFluid, brine ? kBrineMk : 0);
+        }
+      }
   s.owned = s.id.size();
   return s;
 }
@@ -104,7 +125,8 @@ ResolvedConstants constants_for(int dim) {
   k.gamma = 7;
   k.cs = 20;
   k.b = k.cs * k.cs * k.rho0 / k.gamma;
-  k.massfluid = k.massbound = k.rho0 * std::pow(kDp, dim);
+  k.massfluid = k.rho0 * std::pow(kDp, dim);
+  k.massbound = 1.2 * k.massfluid;  // unlike the fluid's, so that a mix-up shows
   return k;
 }
 
@@ -132,22 +154,40 @@ struct Expected {
   double visc = 0;  // max over neighbours of v.r / (r^2 + eta^2) (the particle itself gives 0)
 };
 
+/// The test's materials added to the standard ones: the second fluid (heavier, with its own
+/// rho0 and B) and the floating body (lighter than the walls), accelerated.
+void add_materials(MaterialTable& t, const ResolvedConstants& k) {
+  const double cs = 20, rho_brine = 1030;
+  const std::uint8_t brine =
+      t.add({"brine", true, true, 1.03 * k.massfluid, rho_brine, cs * cs * rho_brine / 7, 7});
+  const std::uint8_t body = t.add({"body", false, true, 0.7 * k.massfluid, k.rho0, k.b, 7});
+  t.assign_mk(kBrineMk, brine);
+  t.assign_mk(kBodyMk, body);
+}
+
 std::vector<Expected> reference(const ParticleState& s, const Options& o,
-                                const ResolvedConstants& k, const CaseDef& c) {
+                                const ResolvedConstants& k, const CaseDef& c,
+                                const MaterialTable& materials) {
   const std::size_t n = s.owned;
   const double h = k.h, eta2 = 0.01 * h * h, cs0 = std::sqrt(k.gamma * k.b / k.rho0);
   const double alpha = c.parameters.visco, nu = c.parameters.visco,
                vbf = c.parameters.visco_bound_factor;
   const double delta = c.parameters.density_dt_value, gz = c.constants.gravity.z;
-  const auto pressure = [&](double rho) { return k.b * (std::pow(rho / k.rho0, k.gamma) - 1); };
+  const auto material = [&](std::size_t p) -> const Material& {
+    return materials[materials.material_of(s.type[p], s.mk[p])];
+  };
+  const auto pressure = [&](std::size_t p) {
+    const Material& m = material(p);
+    return m.b * (std::pow(double(s.rho[p]) / m.rho0, m.gamma) - 1);
+  };
   std::vector<Expected> e(n);
   for (std::size_t a = 0; a < n; ++a) {
     Expected& x = e[a];
-    const bool a_fluid = s.type[a] == static_cast<std::uint8_t>(ParticleType::kFluid);
-    const double ra = s.rho[a], pa = pressure(ra);
+    const bool a_fluid = material(a).fluid, a_accelerated = material(a).accelerated;
+    const double ra = s.rho[a], pa = pressure(a);
     for (std::size_t b = 0; b < n; ++b) {
       if (b == a) continue;
-      const bool b_fluid = s.type[b] == static_cast<std::uint8_t>(ParticleType::kFluid);
+      const bool b_fluid = material(b).fluid;
       if (!a_fluid && !b_fluid) continue;  // boundary-boundary pairs do not interact
       double dr[3], dv[3];
       for (int q = 0; q < 3; ++q) {
@@ -170,7 +210,7 @@ std::vector<Expected> reference(const ParticleState& s, const Options& o,
         }
       }
       const double f = grad_factor(o.kernel, o.dim, h, r);
-      const double mb = b_fluid ? k.massfluid : k.massbound, rb = s.rho[b];
+      const double mb = material(b).mass, rb = s.rho[b];
       const double dot = dv[0] * dr[0] + dv[1] * dr[1] + dv[2] * dr[2];
       // Continuity, and density diffusion (fluid-fluid pairs; DensityDT 3 fluid-boundary too).
       double d = mb * f * dot;
@@ -183,11 +223,12 @@ std::vector<Expected> reference(const ParticleState& s, const Options& o,
       }
       x.drho += d;
       x.drho_abs += std::abs(d);
-      if (!a_fluid) continue;
-      // Momentum: pressure, then viscosity.
-      double grad = -mb * (pa + pressure(rb)) / (ra * rb) * f;
+      // Momentum (fluid rows, and the fluid's force on an accelerated body's rows): pressure,
+      // then viscosity; a pair with a boundary particle takes ViscoBoundFactor.
+      if (!a_accelerated) continue;
+      double grad = -mb * (pa + pressure(b)) / (ra * rb) * f;
       double velt = 0;
-      const double factor = b_fluid ? 1.0 : vbf;
+      const double factor = a_fluid && b_fluid ? 1.0 : vbf;
       if (o.visco == 1) {
         const double mu = h * std::min(dot, 0.0) / (r2 + eta2);
         const double pi = -alpha * factor * cs0 * mu / ((ra + rb) / 2);
@@ -222,7 +263,8 @@ std::vector<Expected> reference(const ParticleState& s, const Options& o,
         x.ace[q] += term[q];
         x.ace_abs[q] += std::abs(term[q]);
       }
-      if (o.shifting != 0) {  // grad C and div r
+      if (!a_fluid) continue;  // the rest is the fluid's own
+      if (o.shifting != 0) {   // grad C and div r
         const double vf = mb / rb * f;
         const double st[4] = {vf * dr[0], vf * dr[1], vf * dr[2], -vf * r2};
         for (int q = 0; q < 4; ++q) {
@@ -262,17 +304,20 @@ std::array<double, 6> sps_stress(const double g[6], double rho) {
 // sum of the terms' absolute values, 1e-4.
 constexpr double kRel = 1e-4;
 
-void check(const Options& o, unsigned seed) {
-  SCOPED_TRACE(o.name());
+void check(const Options& o, unsigned seed, bool materials) {
+  SCOPED_TRACE(o.name() + (materials ? " with a second fluid and a body" : ""));
   const CaseDef c = case_for(o);
   const ResolvedConstants k = constants_for(o.dim);
-  ParticleState s = cloud(o.dim, seed);
+  ParticleState s = cloud(o.dim, seed, materials);
+  const std::unique_ptr<Interactor> interactor = make_interactor(c, k);
+  MaterialTable& table = interactor->materials();
+  if (materials) add_materials(table, k);
+  table.assign(s);
   CellList cells;
   cells.build(interaction_grid(c, k), s.pos, s.id);
   s.permute(cells.order());
-  const std::vector<Expected> want = reference(s, o, k, c);
+  const std::vector<Expected> want = reference(s, o, k, c, table);
 
-  const std::unique_ptr<Interactor> interactor = make_interactor(c, k);
   Derivatives d;
   d.with_tau = o.visco == 2;
   d.with_shift = o.shifting != 0;
@@ -282,7 +327,8 @@ void check(const Options& o, unsigned seed) {
   int bad = 0;  // failures of this set (those past the fifth are counted, not printed)
   for (std::size_t a = 0; a < s.owned; ++a) {
     const Expected& e = want[a];
-    const bool fluid = s.type[a] == static_cast<std::uint8_t>(ParticleType::kFluid);
+    const Material& material = table[s.material[a]];
+    const bool fluid = material.fluid;
     const auto near = [&](double got, double ref, double scale, const char* what, int q) {
       if (std::abs(got - ref) <= kRel * scale + 1e-12) return;
       if (++bad > 5) return;  // the first five failures of a set are enough to read
@@ -291,7 +337,7 @@ void check(const Options& o, unsigned seed) {
                     << scale << ")";
     };
     for (int q = 0; q < 3; ++q)
-      near(d.ace[3 * a + q], fluid ? e.ace[q] : 0.0, e.ace_abs[q], "ace", q);
+      near(d.ace[3 * a + q], material.accelerated ? e.ace[q] : 0.0, e.ace_abs[q], "ace", q);
     near(d.drho[a], e.drho, e.drho_abs, "drho", 0);
     if (!fluid) continue;
     max_ace = std::max(max_ace,
@@ -331,7 +377,53 @@ TEST_P(InteractionReference, EveryOptionSetMatchesAllPairsInDouble) {
     for (int visco : {1, 2, 3})
       for (int ddt : {0, 1, 2, 3})
         for (int shifting : {0, 1, 2, 3})
-          check({dim, kernel, visco, ddt, shifting}, 17u + static_cast<unsigned>(dim));
+          for (bool materials : {false, true})
+            check({dim, kernel, visco, ddt, shifting}, 17u + static_cast<unsigned>(dim), materials);
+}
+
+// Without walls, every pair's forces are equal and opposite (the body's rows take the terms
+// the fluid sees for the same pair), so sum m_a a_a over the fluid and the body is zero with
+// gravity off. Each term is computed from the same float values for (a, b) as for (b, a),
+// with the masses multiplied in another order: a rounding of 6e-8 of each term, summed over
+// at most a few thousand terms of either sign; against the sum of m_a times the absolute terms
+// of a_a, 1e-5 leaves a margin of ten over the worst case of a linear growth.
+TEST_P(InteractionReference, FluidAndBodyForcesAreEqualAndOpposite) {
+  const int dim = GetParam();
+  for (int kernel : {1, 2})
+    for (int visco : {1, 2, 3}) {
+      const Options o{dim, kernel, visco, 0, 0};
+      SCOPED_TRACE(o.name());
+      CaseDef c = case_for(o);
+      c.constants.gravity = {0, 0, 0};
+      const ResolvedConstants k = constants_for(dim);
+      ParticleState s = cloud(dim, 5u + static_cast<unsigned>(dim), true, false);
+      const std::unique_ptr<Interactor> interactor = make_interactor(c, k);
+      MaterialTable& table = interactor->materials();
+      add_materials(table, k);
+      table.assign(s);
+      CellList cells;
+      cells.build(interaction_grid(c, k), s.pos, s.id);
+      s.permute(cells.order());
+      const std::vector<Expected> want = reference(s, o, k, c, table);
+      Derivatives d;
+      d.with_tau = visco == 2;
+      interactor->compute(s, cells, d, nullptr);
+      double total[3] = {}, scale[3] = {}, on_body[3] = {};
+      for (std::size_t a = 0; a < s.owned; ++a) {
+        const Material& m = table[s.material[a]];
+        for (int q = 0; q < 3; ++q) {
+          total[q] += m.mass * d.ace[3 * a + q];
+          scale[q] += m.mass * want[a].ace_abs[q];
+          if (!m.fluid) on_body[q] += m.mass * d.ace[3 * a + q];
+        }
+      }
+      for (int q = 0; q < 3; q += dim == 2 ? 2 : 1) {
+        EXPECT_LE(std::abs(total[q]), 1e-5 * scale[q]) << "momentum rate along axis " << q;
+        // The fluid's force on the body is ten times the tolerance or more, so a body that
+        // felt nothing, or the force with the wrong sign, would fail the balance above.
+        EXPECT_GT(std::abs(on_body[q]), 10 * 1e-5 * scale[q]) << "force on the body along " << q;
+      }
+    }
 }
 
 INSTANTIATE_TEST_SUITE_P(Dims, InteractionReference, ::testing::Values(2, 3),

@@ -60,14 +60,19 @@ Derivatives sums(ParticleState& s, int mode) {
   ScratchArena scratch;
   const ScratchArena::Scope loaded(scratch);
   HotParticles hot;
-  hot.fill(s, s.size(), {}, grid.origin, Eos{}, scratch);
+  const PhysicsConstants c = constants(Dim);
+  const Eos eos{};
+  hot.fill(
+      s, s.size(), {}, grid.origin, [&eos](std::uint8_t, float rho) { return eos.pressure(rho); },
+      MaterialArrays::of(MaterialTable::standard(c.mass_fluid, c.mass_bound, c.rho0, c.b, 7)),
+      scratch);
   hot.fill_shift(s, s.size(), {}, mode);
   Derivatives d;
   d.with_shift = true;
   d.begin_pass(s.owned);
   const WendlandKernel<Dim, float> kernel(kH);
   interact<Dim, WendlandKernel<Dim, float>, ArtificialViscosity, NoDiffusion, true>(
-      hot, cells, PassRows{}, kernel, constants(Dim), d);
+      hot, cells, PassRows{}, kernel, c, d);
   return d;
 }
 
