@@ -71,9 +71,14 @@ class MdbcModule final : public StepModule {
     }
     // The ghost nodes of border rows need this step's halo; the loop's pass then refreshes it
     // with the corrected rows.
-    run.passes->run(s, HaloNeed::kPresent, [&](const CellList& cells, const PassRows& rows) {
-      mdbc_correct(s, cells, rows.row_of_sorted, rows.targets, settings_, run.scratch, wall);
-    });
+    // The interior in two calls (each first counts the fluid of the whole list): one while
+    // the messages travel, one after a test has moved them on.
+    run.passes->run(
+        s, HaloNeed::kPresent,
+        [&](const CellList& cells, const PassRows& rows) {
+          mdbc_correct(s, cells, rows.row_of_sorted, rows.targets, settings_, run.scratch, wall);
+        },
+        2);
     if (!no_penetration_) return;
     const bool verlet = !run.symplectic();
     run.passes->run(s, HaloNeed::kAsIs, [&](const CellList& cells, const PassRows& rows) {

@@ -6,6 +6,8 @@
 // ranges hold what they hold on one rank. The interaction loop, mDBC's correction and the
 // no-penetration condition all run through it; on one rank it is one call over the owned list.
 
+#include <algorithm>
+#include <concepts>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -38,16 +40,24 @@ class PassExecutor {
   /// The owned cell list (the state's rows are in its order).
   const CellList& cells() const { return cells_; }
 
+  /// The interior rows' calls while messages are in flight: between them the messages
+  /// progress (MPI moves large messages only inside MPI calls).
+  static constexpr std::size_t kChunks = 8;
+
   /// Runs one pass: `load(cells, row_of_sorted)` once per cell list, then `compute(cells,
-  /// rows)` (PassRows) over the interior rows, in chunks between which the messages progress,
-  /// then over the border rows once the halo is there. With kAsIs no message is sent.
+  /// rows)` (PassRows) over the interior rows, in `chunks` calls while messages are in flight
+  /// (one otherwise), then over the border rows once the halo is there. With kAsIs no message
+  /// is sent. Work whose every call costs a pass over the whole list (mDBC's counts of fluid
+  /// per position) asks for fewer chunks.
   template <class Load, class Compute>
-  void run(ParticleState& s, HaloNeed need, Load&& load, Compute&& compute);
+  requires std::invocable<Compute&, const CellList&, const PassRows&>
+  void run(ParticleState& s, HaloNeed need, Load&& load, Compute&& compute,
+           std::size_t chunks = kChunks);
   /// Same, for work that loads nothing.
   template <class Compute>
-  void run(ParticleState& s, HaloNeed need, Compute&& compute) {
+  void run(ParticleState& s, HaloNeed need, Compute&& compute, std::size_t chunks = kChunks) {
     run(
-        s, need, [](const CellList&, std::span<const std::uint32_t>) {}, compute);
+        s, need, [](const CellList&, std::span<const std::uint32_t>) {}, compute, chunks);
   }
 
   /// The halo rows received, summed over the steps; rows sent likewise.
@@ -83,7 +93,9 @@ class PassExecutor {
 CellGrid bounding_grid(const CellGrid& global, std::span<const double> pos);
 
 template <class Load, class Compute>
-void PassExecutor::run(ParticleState& s, HaloNeed need, Load&& load, Compute&& compute) {
+requires std::invocable<Compute&, const CellList&, const PassRows&>
+void PassExecutor::run(ParticleState& s, HaloNeed need, Load&& load, Compute&& compute,
+                       std::size_t chunks) {
   Timer t;
   if (!halo_) {
     load(cells_, std::span<const std::uint32_t>{});
@@ -96,15 +108,15 @@ void PassExecutor::run(ParticleState& s, HaloNeed need, Load&& load, Compute&& c
   t.restart();
   // Interior rows: all their neighbours are owned, and their neighbour ranges in the owned
   // list hold the same particles in the same order as in a list with the halo. In chunks,
-  // testing the messages between them: MPI moves large messages only inside MPI calls, so the
-  // tests are what lets the transfer progress behind the computation.
+  // testing the messages between them: the tests are what lets the transfer progress behind
+  // the computation.
   const std::vector<std::uint32_t>& interior = halo_->interior_rows();
   load(cells_, std::span<const std::uint32_t>{});
-  const std::size_t kChunks = posted ? 8 : 1;
+  const std::size_t pieces = posted ? std::max<std::size_t>(1, chunks) : 1;
   const std::size_t n = interior.size();
   bool arrived = !posted;
-  for (std::size_t c = 0; c < kChunks; ++c) {
-    const std::size_t lo = n * c / kChunks, hi = n * (c + 1) / kChunks;
+  for (std::size_t c = 0; c < pieces; ++c) {
+    const std::size_t lo = n * c / pieces, hi = n * (c + 1) / pieces;
     if (hi > lo) {
       PassRows rows;
       rows.targets = std::span<const std::uint32_t>(interior).subspan(lo, hi - lo);

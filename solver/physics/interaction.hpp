@@ -220,6 +220,74 @@ inline std::size_t compact_within(std::size_t lo, std::size_t hi, float xa, floa
   return k;
 }
 
+namespace detail {
+/// The fluid's force per unit mass on a particle of an accelerated non-fluid material (a
+/// floating body's), gravity excluded, into ace: the sums over the k neighbours staged in
+/// `buf`, from the terms the fluid particles see for the same pair (a fluid-boundary pair:
+/// ViscoBoundFactor), so that m_a a_a from b is minus m_b a_b from a. Out of line, so that the
+/// loop of a scene without such particles holds only a call it never makes.
+template <int Dim, class Kernel, class Viscosity>
+[[gnu::noinline]] void body_acceleration(const Kernel& kernel, const Viscosity& viscosity,
+                                         float eta2, const NeighbourBuffer& buf, std::size_t k,
+                                         const NeighbourRecord& self, const HotParticles& hp,
+                                         const float self_tau[6], float* ace) {
+  using F = NeighbourRecord;
+  const float* __restrict bdx = buf.dx.data();
+  const float* __restrict bdy = buf.dy.data();
+  const float* __restrict bdz = buf.dz.data();
+  const float* __restrict br2 = buf.r2.data();
+  const float* __restrict vx = buf.field[F::kVx].data();
+  const float* __restrict vy = buf.field[F::kVy].data();
+  const float* __restrict vz = buf.field[F::kVz].data();
+  const float* __restrict rho = buf.field[F::kRho].data();
+  const float* __restrict press = buf.field[F::kPress].data();
+  const float* __restrict inv_rho = buf.field[F::kInvRho].data();
+  const float* __restrict mass = buf.field[F::kMass].data();
+  [[maybe_unused]] const std::uint32_t* __restrict nb = buf.index.data();
+  const float vxa = self.vx, vya = self.vy, vza = self.vz;
+  const float rho_a = self.rho, press_a = self.press, inv_rho_a = self.inv_rho;
+  [[maybe_unused]] const float ta0 = self_tau[0], ta1 = self_tau[1], ta2 = self_tau[2];
+  [[maybe_unused]] const float ta3 = self_tau[3], ta4 = self_tau[4], ta5 = self_tau[5];
+  [[maybe_unused]] const float* __restrict t0 = Viscosity::kSps ? hp.tau[0].data() : nullptr;
+  [[maybe_unused]] const float* __restrict t1 = Viscosity::kSps ? hp.tau[1].data() : nullptr;
+  [[maybe_unused]] const float* __restrict t2 = Viscosity::kSps ? hp.tau[2].data() : nullptr;
+  [[maybe_unused]] const float* __restrict t3 = Viscosity::kSps ? hp.tau[3].data() : nullptr;
+  [[maybe_unused]] const float* __restrict t4 = Viscosity::kSps ? hp.tau[4].data() : nullptr;
+  [[maybe_unused]] const float* __restrict t5 = Viscosity::kSps ? hp.tau[5].data() : nullptr;
+  float bx = 0, by = 0, bz = 0;
+#pragma omp simd reduction(+ : bx, by, bz)
+  for (std::size_t j = 0; j < k; ++j) {
+    const float dx = bdx[j], dz = bdz[j];
+    const float dy = Dim == 3 ? bdy[j] : 0.0f;
+    const float r2 = br2[j];
+    const float ms = mass[j], m = std::fabs(ms);
+    const float f = kernel.grad_factor(std::sqrt(r2)) * (ms < 0.0f ? 0.0f : 1.0f);
+    const float dvx = vxa - vx[j], dvz = vza - vz[j];
+    const float dvy = Dim == 3 ? vya - vy[j] : 0.0f;
+    const float dot = dvx * dx + dvy * dy + dvz * dz;
+    const float rho_b = rho[j], inv_r2_eta2 = 1.0f / (r2 + eta2);
+    const float prs = -m * (press_a + press[j]) * (inv_rho_a * inv_rho[j]) * f;
+    const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, 1.0f);
+    const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, 1.0f);
+    bx += g * dx + v * dvx;
+    by += g * dy + v * dvy;
+    bz += g * dz + v * dvz;
+    if constexpr (Viscosity::kSps) {
+      const std::uint32_t b = nb[j];
+      const float frx = f * dx, fry = f * dy, frz = f * dz;
+      const float sxx = ta0 + t0[b], sxy = ta1 + t1[b], sxz = ta2 + t2[b];
+      const float syy = ta3 + t3[b], syz = ta4 + t4[b], szz = ta5 + t5[b];
+      bx += m * (sxx * frx + sxy * fry + sxz * frz);
+      by += m * (sxy * frx + syy * fry + syz * frz);
+      bz += m * (sxz * frx + syz * fry + szz * frz);
+    }
+  }
+  ace[0] = bx;
+  ace[1] = Dim == 3 ? by : 0.0f;
+  ace[2] = bz;
+}
+}  // namespace detail
+
 /// Computes the derivatives of the targets of `rows` into their state rows of `out` (which
 /// must hold them) and raises out.max_ace / out.max_visc.
 template <int Dim, class Kernel, class Viscosity, class Diffusion, bool Shift = false>
@@ -337,41 +405,10 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         float* ace = out.ace.data() + 3 * row;
         ace[0] = ace[1] = ace[2] = 0;
         if (!accelerated || !accelerated[a]) continue;
-        // A particle of an accelerated non-fluid material (a floating body's): the fluid's
-        // force on it per unit mass, gravity excluded, from the terms the fluid particles see
-        // for the same pair (a fluid-boundary pair: ViscoBoundFactor), so that m_a a_a from
-        // b is minus m_b a_b from a.
-        float bx = 0, by = 0, bz = 0;
-#pragma omp simd reduction(+ : bx, by, bz)
-        for (std::size_t j = 0; j < k; ++j) {
-          const float dx = bdx[j], dz = bdz[j];
-          const float dy = Dim == 3 ? bdy[j] : 0.0f;
-          const float r2 = br2[j];
-          const float ms = mass[j], m = std::fabs(ms);
-          const float f = kernel.grad_factor(std::sqrt(r2)) * (ms < 0.0f ? 0.0f : 1.0f);
-          const float dvx = vxa - vx[j], dvz = vza - vz[j];
-          const float dvy = Dim == 3 ? vya - vy[j] : 0.0f;
-          const float dot = dvx * dx + dvy * dy + dvz * dz;
-          const float rho_b = rho[j], inv_r2_eta2 = 1.0f / (r2 + eta2);
-          const float prs = -m * (press_a + press[j]) * (inv_rho_a * inv_rho[j]) * f;
-          const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, 1.0f);
-          const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, 1.0f);
-          bx += g * dx + v * dvx;
-          by += g * dy + v * dvy;
-          bz += g * dz + v * dvz;
-          if constexpr (Viscosity::kSps) {
-            const std::uint32_t b = nb[j];
-            const float frx = f * dx, fry = f * dy, frz = f * dz;
-            const float sxx = ta0 + t0[b], sxy = ta1 + t1[b], sxz = ta2 + t2[b];
-            const float syy = ta3 + t3[b], syz = ta4 + t4[b], szz = ta5 + t5[b];
-            bx += m * (sxx * frx + sxy * fry + sxz * frz);
-            by += m * (sxy * frx + syy * fry + syz * frz);
-            bz += m * (sxz * frx + syz * fry + szz * frz);
-          }
-        }
-        ace[0] = bx;
-        ace[1] = Dim == 3 ? by : 0.0f;
-        ace[2] = bz;
+        // A particle of an accelerated non-fluid material (a floating body's), out of line.
+        const float self_tau[6] = {ta0, ta1, ta2, ta3, ta4, ta5};
+        detail::body_acceleration<Dim, Kernel, Viscosity>(kernel, viscosity, eta2, buf, k, self, hp,
+                                                          self_tau, ace);
         continue;
       }
       float sgx = 0, sgy = 0, sgz = 0, sdiv = 0, sblock = 0;  // shifting

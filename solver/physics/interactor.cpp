@@ -6,6 +6,34 @@
 
 namespace sph::solver {
 
+void fill_hot(HotParticles& hot, const ParticleState& s, std::size_t n,
+              std::span<const std::uint32_t> row_of_sorted, const Vec3& origin,
+              const MaterialTable& materials, ScratchArena& scratch) {
+  const MaterialArrays m = MaterialArrays::of(materials);
+  if (materials.one_eos()) {
+    // One equation of state (every single-phase scene).
+    const TaitEos eos{materials[0].rho0, materials[0].b, materials[0].gamma};
+    if (eos.gamma_is_7()) {
+      const TaitEvaluator<float, true> e(eos);
+      hot.fill(
+          s, n, row_of_sorted, origin, [&e](std::uint8_t, float rho) { return e.pressure(rho); }, m,
+          scratch);
+    } else {
+      const TaitEvaluator<float, false> e(eos);
+      hot.fill(
+          s, n, row_of_sorted, origin, [&e](std::uint8_t, float rho) { return e.pressure(rho); }, m,
+          scratch);
+    }
+    return;
+  }
+  std::vector<TaitEvaluator<float, false>> e;
+  for (std::size_t k = 0; k < materials.size(); ++k)
+    e.emplace_back(TaitEos{materials[k].rho0, materials[k].b, materials[k].gamma});
+  hot.fill(
+      s, n, row_of_sorted, origin,
+      [&e](std::uint8_t mat, float rho) { return e[mat].pressure(rho); }, m, scratch);
+}
+
 PhysicsConstants physics_constants(const CaseDef& c, const ResolvedConstants& k) {
   PhysicsConstants p;
   p.h = static_cast<float>(k.h);
@@ -41,8 +69,11 @@ CellGrid interaction_grid(const CaseDef& c, const ResolvedConstants& k) {
 
 std::unique_ptr<Interactor> make_interactor(const CaseDef& c, const ResolvedConstants& k) {
   // A scene without shifting runs an instantiation without its sums and arrays.
-  if (c.parameters.shifting != 0) return detail::make_shifting_interactor(c, k);
-  return detail::make_interactor_for<false>(c, k);
+  std::unique_ptr<Interactor> in = c.parameters.shifting != 0
+                                       ? detail::make_shifting_interactor(c, k)
+                                       : detail::make_interactor_for<false>(c, k);
+  in->materials() = MaterialTable::standard(k.massfluid, k.massbound, k.rho0, k.b, k.gamma);
+  return in;
 }
 
 }  // namespace sph::solver

@@ -55,6 +55,14 @@ class Interactor {
   MaterialTable materials_;
 };
 
+/// Fills the loop's arrays of `hot` from n rows of `s` (HotParticles::fill) with the
+/// materials' masses and equations of state: one evaluator when all share one EOS (the
+/// multiplication-only one for gamma 7), one per material otherwise. One function for every
+/// instantiation of the loop.
+void fill_hot(HotParticles& hot, const ParticleState& s, std::size_t n,
+              std::span<const std::uint32_t> row_of_sorted, const Vec3& origin,
+              const MaterialTable& materials, ScratchArena& scratch);
+
 /// The physics constants of a case, in the loop's precision.
 PhysicsConstants physics_constants(const CaseDef& c, const ResolvedConstants& k);
 

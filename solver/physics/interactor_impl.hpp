@@ -19,10 +19,8 @@ namespace sph::solver::detail {
 template <int Dim, class Kernel, class Viscosity, class Diffusion, bool Shift>
 class InteractorImpl final : public Interactor {
  public:
-  InteractorImpl(const PhysicsConstants& c, double h, const MaterialTable& materials,
-                 int shift_mode)
+  InteractorImpl(const PhysicsConstants& c, double h, int shift_mode)
       : c_(c), kernel_(h), shift_mode_(shift_mode) {
-    materials_ = materials;
     kernel_name = Kernel::name;
     viscosity_name = Viscosity::name;
     diffusion_name = Diffusion::name;
@@ -45,31 +43,7 @@ class InteractorImpl final : public Interactor {
           "Field::material (MaterialTable::assign)");
     release();
     loaded_.emplace(*scratch_);
-    arrays_ = MaterialArrays::of(materials_);
-    const MaterialArrays& m = arrays_;
-    const std::size_t n = cells.size();
-    if (materials_.one_eos()) {
-      // One equation of state (every single-phase scene): the evaluator of the case's.
-      const TaitEos eos{materials_[0].rho0, materials_[0].b, materials_[0].gamma};
-      if (eos.gamma_is_7()) {
-        const TaitEvaluator<float, true> e(eos);
-        hot_.fill(
-            s, n, row_of_sorted, origin, [&e](std::uint8_t, float rho) { return e.pressure(rho); },
-            m, *scratch_);
-      } else {
-        const TaitEvaluator<float, false> e(eos);
-        hot_.fill(
-            s, n, row_of_sorted, origin, [&e](std::uint8_t, float rho) { return e.pressure(rho); },
-            m, *scratch_);
-      }
-    } else {
-      std::vector<TaitEvaluator<float, false>> e;
-      for (std::size_t k = 0; k < materials_.size(); ++k)
-        e.emplace_back(TaitEos{materials_[k].rho0, materials_[k].b, materials_[k].gamma});
-      hot_.fill(
-          s, n, row_of_sorted, origin,
-          [&e](std::uint8_t mat, float rho) { return e[mat].pressure(rho); }, m, *scratch_);
-    }
+    fill_hot(hot_, s, cells.size(), row_of_sorted, origin, materials_, *scratch_);
     if constexpr (Viscosity::kSps) hot_.fill_tau(s, cells.size(), row_of_sorted, *scratch_);
     if constexpr (Shift) hot_.fill_shift(s, cells.size(), row_of_sorted, shift_mode_);
   }
@@ -102,7 +76,6 @@ class InteractorImpl final : public Interactor {
   PhysicsConstants c_;
   Kernel kernel_;
   int shift_mode_;  ///< Parameters::shifting (with Shift)
-  MaterialArrays arrays_;
   ScratchArena own_scratch_;
   ScratchArena* scratch_ = &own_scratch_;
   std::optional<ScratchArena::Scope> loaded_;  ///< open while hot_ holds arrays
@@ -111,34 +84,31 @@ class InteractorImpl final : public Interactor {
 
 template <bool Shift, int Dim, class Kernel, class Viscosity>
 std::unique_ptr<Interactor> with_diffusion(int ddt, const PhysicsConstants& pc, double h,
-                                           const MaterialTable& materials, int shift) {
+                                           int shift) {
   switch (ddt) {
     case 0:
-      return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, NoDiffusion, Shift>>(
-          pc, h, materials, shift);
+      return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, NoDiffusion, Shift>>(pc, h,
+                                                                                          shift);
     case 1:
       return std::make_unique<InteractorImpl<Dim, Kernel, Viscosity, MolteniDiffusion, Shift>>(
-          pc, h, materials, shift);
+          pc, h, shift);
     case 2:
       return std::make_unique<
-          InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<false>, Shift>>(
-          pc, h, materials, shift);
+          InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<false>, Shift>>(pc, h, shift);
     default:
       return std::make_unique<
-          InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<true>, Shift>>(pc, h, materials,
-                                                                                   shift);
+          InteractorImpl<Dim, Kernel, Viscosity, FourtakasDiffusion<true>, Shift>>(pc, h, shift);
   }
 }
 
 template <bool Shift, int Dim, class Kernel>
-std::unique_ptr<Interactor> with_viscosity(const CaseDef& c, const PhysicsConstants& pc, double h,
-                                           const MaterialTable& materials) {
+std::unique_ptr<Interactor> with_viscosity(const CaseDef& c, const PhysicsConstants& pc, double h) {
   const int ddt = c.parameters.density_dt, sh = c.parameters.shifting;
   if (c.parameters.visco_treatment == 1)
-    return with_diffusion<Shift, Dim, Kernel, ArtificialViscosity>(ddt, pc, h, materials, sh);
+    return with_diffusion<Shift, Dim, Kernel, ArtificialViscosity>(ddt, pc, h, sh);
   if (c.parameters.visco_treatment == 2)
-    return with_diffusion<Shift, Dim, Kernel, LaminarSpsViscosity>(ddt, pc, h, materials, sh);
-  return with_diffusion<Shift, Dim, Kernel, LaminarViscosity>(ddt, pc, h, materials, sh);
+    return with_diffusion<Shift, Dim, Kernel, LaminarSpsViscosity>(ddt, pc, h, sh);
+  return with_diffusion<Shift, Dim, Kernel, LaminarViscosity>(ddt, pc, h, sh);
 }
 
 /// The instantiations for one value of Shift (each in its own translation unit: the
@@ -146,11 +116,9 @@ std::unique_ptr<Interactor> with_viscosity(const CaseDef& c, const PhysicsConsta
 template <bool Shift>
 std::unique_ptr<Interactor> make_interactor_for(const CaseDef& c, const ResolvedConstants& k) {
   const PhysicsConstants pc = physics_constants(c, k);
-  const MaterialTable materials =
-      MaterialTable::standard(k.massfluid, k.massbound, k.rho0, k.b, k.gamma);
   return with_kernel<float>(k.dim, c.parameters.kernel == 1, k.h, [&](auto kernel) {
     using Kernel = decltype(kernel);
-    return with_viscosity<Shift, Kernel::dim, Kernel>(c, pc, k.h, materials);
+    return with_viscosity<Shift, Kernel::dim, Kernel>(c, pc, k.h);
   });
 }
 

@@ -1,7 +1,8 @@
 #pragma once
-// The material table of the interaction loop: what a particle is made of. Each particle
-// carries a one-byte index into the table (Field::material), set at load from its type and mk
-// and carried with it to other ranks; the loop reads, per neighbour, its material's mass (and
+// The material table of the interaction loop: what a particle is made of. A particle's
+// material is its type's standard one, or, when a feature gives its mk a material of its own,
+// the one-byte index it then carries (Field::material, set at load from its type and mk and
+// carried with it to other ranks); the loop reads, per neighbour, its material's mass (and
 // whether it is fluid) from the neighbour's record, and each particle's pressure comes from its
 // material's equation of state when the loop's arrays are filled.
 //

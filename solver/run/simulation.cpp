@@ -27,8 +27,10 @@ void Simulation::load() {
   const std::optional<Checkpoint> restart = load_particles(run_);
   for (const auto& m : modules_) m->load(run_, restart ? &*restart : nullptr);
   drop_unclaimed_fields();
-  // Each particle's material, from its type and mk (after the modules have added theirs).
-  run_.interactor->materials().assign(run_.state);
+  // A particle's material is its type's standard one unless a module gave its mk another: then
+  // each particle carries its index (after the modules have added theirs).
+  const MaterialTable& materials = run_.interactor->materials();
+  if (materials.by_mk()) materials.assign(run_.state);
   double reach = 0;
   for (const auto& m : modules_) reach = std::max(reach, m->reach(run_));
   set_up_decomposition(run_, reach);
@@ -43,8 +45,8 @@ void Simulation::load() {
 }
 
 void Simulation::drop_unclaimed_fields() {
-  // The integrator's history and the material index are the step's own.
-  std::vector<Field> held = {Field::pos_prev, Field::vel_prev, Field::rho_prev, Field::material};
+  // The integrator's history is the step's own (the material index is set after this).
+  std::vector<Field> held = {Field::pos_prev, Field::vel_prev, Field::rho_prev};
   for (const auto& m : modules_)
     for (Field f : m->fields()) held.push_back(f);
   ParticleState& s = run_.state;

@@ -35,7 +35,8 @@ enum FieldRole : unsigned {
   X(id, std::uint64_t, 1, "id", kFileColumn | kPart | kMigrated | kHaloFull)                       \
   X(mk, std::uint16_t, 1, "mk", kFileColumn | kPart | kMigrated | kHaloRows)                       \
   /* The index into the material table (solver/physics/materials.hpp), from type and mk at         \
-     load: the pair loop reads every neighbour's, so it goes with the halo. */                     \
+     load, held when some mk has a material of its own (else the type is the index): the pair      \
+     loop reads every neighbour's, so it goes with the halo. */                                    \
   X(material, std::uint8_t, 1, "material", kMigrated | kHaloFull)                                  \
   /* Integrator history: Symplectic's start of step, Verlet's previous step. */                    \
   X(pos_prev, double, 3, "pos_prev", kMigrated | kCheckpoint)                                      \
