@@ -221,6 +221,42 @@ inline std::size_t compact_within(std::size_t lo, std::size_t hi, float xa, floa
 }
 
 namespace detail {
+/// SPS viscosity's stresses for a particle's pairs: its own tau / rho and the loaded rows'.
+struct SpsStress {
+  float self[6];
+  const float* rows[6];
+};
+
+/// One pair's force per unit mass on particle a (pressure, viscosity and, with SPS, the
+/// stress), added to (ax, ay, az): the terms a fluid row and an accelerated body's row both
+/// sum, so that the two are one formula. `press_ab` is P_a + P_b, `inv_rho_ab` 1 / (rho_a rho_b),
+/// `b` the neighbour's sorted position (SPS only).
+template <class Viscosity>
+[[gnu::always_inline]] inline void add_pair_force(const Viscosity& viscosity, const SpsStress& sps,
+                                                  std::uint32_t b, float m, float f, float dx,
+                                                  float dy, float dz, float dvx, float dvy,
+                                                  float dvz, float dot, float r2, float inv_r2_eta2,
+                                                  float press_ab, float inv_rho_ab, float rho_a,
+                                                  float rho_b, float bound_b, float& ax, float& ay,
+                                                  float& az) {
+  const float prs = -m * press_ab * inv_rho_ab * f;
+  const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, bound_b);
+  const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, bound_b);
+  ax += g * dx + v * dvx;
+  ay += g * dy + v * dvy;
+  az += g * dz + v * dvz;
+  if constexpr (Viscosity::kSps) {
+    const float frx = f * dx, fry = f * dy, frz = f * dz;
+    const float* const* t = sps.rows;
+    const float sxx = sps.self[0] + t[0][b], sxy = sps.self[1] + t[1][b];
+    const float sxz = sps.self[2] + t[2][b], syy = sps.self[3] + t[3][b];
+    const float syz = sps.self[4] + t[4][b], szz = sps.self[5] + t[5][b];
+    ax += m * (sxx * frx + sxy * fry + sxz * frz);
+    ay += m * (sxy * frx + syy * fry + syz * frz);
+    az += m * (sxz * frx + syz * fry + szz * frz);
+  }
+}
+
 /// The fluid's force per unit mass on a particle of an accelerated non-fluid material (a
 /// floating body's), gravity excluded, into ace: the sums over the k neighbours staged in
 /// `buf`, from the terms the fluid particles see for the same pair (a fluid-boundary pair:
@@ -229,8 +265,8 @@ namespace detail {
 template <int Dim, class Kernel, class Viscosity>
 [[gnu::noinline]] void body_acceleration(const Kernel& kernel, const Viscosity& viscosity,
                                          float eta2, const NeighbourBuffer& buf, std::size_t k,
-                                         const NeighbourRecord& self, const HotParticles& hp,
-                                         const float self_tau[6], float* ace) {
+                                         const NeighbourRecord& self, const SpsStress& sps,
+                                         float* ace) {
   using F = NeighbourRecord;
   const float* __restrict bdx = buf.dx.data();
   const float* __restrict bdy = buf.dy.data();
@@ -243,17 +279,9 @@ template <int Dim, class Kernel, class Viscosity>
   const float* __restrict press = buf.field[F::kPress].data();
   const float* __restrict inv_rho = buf.field[F::kInvRho].data();
   const float* __restrict mass = buf.field[F::kMass].data();
-  [[maybe_unused]] const std::uint32_t* __restrict nb = buf.index.data();
+  const std::uint32_t* __restrict nb = buf.index.data();
   const float vxa = self.vx, vya = self.vy, vza = self.vz;
   const float rho_a = self.rho, press_a = self.press, inv_rho_a = self.inv_rho;
-  [[maybe_unused]] const float ta0 = self_tau[0], ta1 = self_tau[1], ta2 = self_tau[2];
-  [[maybe_unused]] const float ta3 = self_tau[3], ta4 = self_tau[4], ta5 = self_tau[5];
-  [[maybe_unused]] const float* __restrict t0 = Viscosity::kSps ? hp.tau[0].data() : nullptr;
-  [[maybe_unused]] const float* __restrict t1 = Viscosity::kSps ? hp.tau[1].data() : nullptr;
-  [[maybe_unused]] const float* __restrict t2 = Viscosity::kSps ? hp.tau[2].data() : nullptr;
-  [[maybe_unused]] const float* __restrict t3 = Viscosity::kSps ? hp.tau[3].data() : nullptr;
-  [[maybe_unused]] const float* __restrict t4 = Viscosity::kSps ? hp.tau[4].data() : nullptr;
-  [[maybe_unused]] const float* __restrict t5 = Viscosity::kSps ? hp.tau[5].data() : nullptr;
   float bx = 0, by = 0, bz = 0;
 #pragma omp simd reduction(+ : bx, by, bz)
   for (std::size_t j = 0; j < k; ++j) {
@@ -265,22 +293,9 @@ template <int Dim, class Kernel, class Viscosity>
     const float dvx = vxa - vx[j], dvz = vza - vz[j];
     const float dvy = Dim == 3 ? vya - vy[j] : 0.0f;
     const float dot = dvx * dx + dvy * dy + dvz * dz;
-    const float rho_b = rho[j], inv_r2_eta2 = 1.0f / (r2 + eta2);
-    const float prs = -m * (press_a + press[j]) * (inv_rho_a * inv_rho[j]) * f;
-    const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, 1.0f);
-    const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, 1.0f);
-    bx += g * dx + v * dvx;
-    by += g * dy + v * dvy;
-    bz += g * dz + v * dvz;
-    if constexpr (Viscosity::kSps) {
-      const std::uint32_t b = nb[j];
-      const float frx = f * dx, fry = f * dy, frz = f * dz;
-      const float sxx = ta0 + t0[b], sxy = ta1 + t1[b], sxz = ta2 + t2[b];
-      const float syy = ta3 + t3[b], syz = ta4 + t4[b], szz = ta5 + t5[b];
-      bx += m * (sxx * frx + sxy * fry + sxz * frz);
-      by += m * (sxy * frx + syy * fry + syz * frz);
-      bz += m * (sxz * frx + syz * fry + szz * frz);
-    }
+    const float inv_r2_eta2 = 1.0f / (r2 + eta2);
+    add_pair_force(viscosity, sps, nb[j], m, f, dx, dy, dz, dvx, dvy, dvz, dot, r2, inv_r2_eta2,
+                   press_a + press[j], inv_rho_a * inv_rho[j], rho_a, rho[j], 1.0f, bx, by, bz);
   }
   ace[0] = bx;
   ace[1] = Dim == 3 ? by : 0.0f;
@@ -346,6 +361,7 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
       if constexpr (Viscosity::kSps) {
         ta0 = t0[a], ta1 = t1[a], ta2 = t2[a], ta3 = t3[a], ta4 = t4[a], ta5 = t5[a];
       }
+      const detail::SpsStress sps{{ta0, ta1, ta2, ta3, ta4, ta5}, {t0, t1, t2, t3, t4, t5}};
       float visc = -std::numeric_limits<float>::max();
       // The neighbour ranges (one per row of cells: at most 25 with cells of h), then the
       // candidates within the support, compacted in their order (about a quarter of them in
@@ -406,9 +422,8 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
         ace[0] = ace[1] = ace[2] = 0;
         if (!accelerated || !accelerated[a]) continue;
         // A particle of an accelerated non-fluid material (a floating body's), out of line.
-        const float self_tau[6] = {ta0, ta1, ta2, ta3, ta4, ta5};
-        detail::body_acceleration<Dim, Kernel, Viscosity>(kernel, viscosity, eta2, buf, k, self, hp,
-                                                          self_tau, ace);
+        detail::body_acceleration<Dim, Kernel, Viscosity>(kernel, viscosity, eta2, buf, k, self,
+                                                          sps, ace);
         continue;
       }
       float sgx = 0, sgy = 0, sgz = 0, sdiv = 0, sblock = 0;  // shifting
@@ -432,20 +447,11 @@ void interact(const HotParticles& hp, const CellList& cells, const PassRows& row
           d += diffusion.term(rho_b - rho_a, dz, f * r2, inv_r2_eta2, m * inv_rho_b, pair);
         }
         drho += d;
-        const float prs = -m * (press_a + press[j]) * (inv_rho_a * inv_rho_b) * f;
-        const float g = prs + viscosity.grad_term(m, f, dot, inv_r2_eta2, rho_a, rho_b, bound_b);
-        const float v = viscosity.vel_term(m, f, r2, inv_r2_eta2, rho_a, rho_b, bound_b);
-        ax += g * dx + v * dvx;
-        ay += g * dy + v * dvy;
-        az += g * dz + v * dvz;
+        detail::add_pair_force(viscosity, sps, nb[j], m, f, dx, dy, dz, dvx, dvy, dvz, dot, r2,
+                               inv_r2_eta2, press_a + press[j], inv_rho_a * inv_rho_b, rho_a, rho_b,
+                               bound_b, ax, ay, az);
         if constexpr (Viscosity::kSps) {
-          const std::uint32_t b = nb[j];
           const float frx = f * dx, fry = f * dy, frz = f * dz;
-          const float sxx = ta0 + t0[b], sxy = ta1 + t1[b], sxz = ta2 + t2[b];
-          const float syy = ta3 + t3[b], syz = ta4 + t4[b], szz = ta5 + t5[b];
-          ax += m * (sxx * frx + sxy * fry + sxz * frz);
-          ay += m * (sxy * frx + syy * fry + syz * frz);
-          az += m * (sxz * frx + syz * fry + szz * frz);
           const float vol = -m * inv_rho_b;
           const float ux = dvx * vol, uy = dvy * vol, uz = dvz * vol;
           g0 += ux * frx;

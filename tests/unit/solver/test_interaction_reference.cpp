@@ -304,19 +304,36 @@ std::array<double, 6> sps_stress(const double g[6], double rho) {
 // sum of the terms' absolute values, 1e-4.
 constexpr double kRel = 1e-4;
 
+/// A cloud sorted by its cell list, the interactor the solver makes for the case (with the
+/// test's materials when asked) and the reference's expectations.
+struct Prepared {
+  ResolvedConstants k;
+  ParticleState s;
+  std::unique_ptr<Interactor> interactor;
+  CellList cells;
+  std::vector<Expected> want;
+};
+
+Prepared prepare(const Options& o, const CaseDef& c, ParticleState cloud, bool materials) {
+  Prepared p{constants_for(o.dim), std::move(cloud), nullptr, {}, {}};
+  p.interactor = make_interactor(c, p.k);
+  if (materials) add_materials(p.interactor->materials(), p.k);
+  p.interactor->materials().assign(p.s);
+  p.cells.build(interaction_grid(c, p.k), p.s.pos, p.s.id);
+  p.s.permute(p.cells.order());
+  p.want = reference(p.s, o, p.k, c, p.interactor->materials());
+  return p;
+}
+
 void check(const Options& o, unsigned seed, bool materials) {
   SCOPED_TRACE(o.name() + (materials ? " with a second fluid and a body" : ""));
   const CaseDef c = case_for(o);
-  const ResolvedConstants k = constants_for(o.dim);
-  ParticleState s = cloud(o.dim, seed, materials);
-  const std::unique_ptr<Interactor> interactor = make_interactor(c, k);
-  MaterialTable& table = interactor->materials();
-  if (materials) add_materials(table, k);
-  table.assign(s);
-  CellList cells;
-  cells.build(interaction_grid(c, k), s.pos, s.id);
-  s.permute(cells.order());
-  const std::vector<Expected> want = reference(s, o, k, c, table);
+  Prepared p = prepare(o, c, cloud(o.dim, seed, materials), materials);
+  ParticleState& s = p.s;
+  const std::vector<Expected>& want = p.want;
+  const MaterialTable& table = p.interactor->materials();
+  const std::unique_ptr<Interactor>& interactor = p.interactor;
+  const CellList& cells = p.cells;
 
   Derivatives d;
   d.with_tau = o.visco == 2;
@@ -395,25 +412,18 @@ TEST_P(InteractionReference, FluidAndBodyForcesAreEqualAndOpposite) {
       SCOPED_TRACE(o.name());
       CaseDef c = case_for(o);
       c.constants.gravity = {0, 0, 0};
-      const ResolvedConstants k = constants_for(dim);
-      ParticleState s = cloud(dim, 5u + static_cast<unsigned>(dim), true, false);
-      const std::unique_ptr<Interactor> interactor = make_interactor(c, k);
-      MaterialTable& table = interactor->materials();
-      add_materials(table, k);
-      table.assign(s);
-      CellList cells;
-      cells.build(interaction_grid(c, k), s.pos, s.id);
-      s.permute(cells.order());
-      const std::vector<Expected> want = reference(s, o, k, c, table);
+      Prepared p = prepare(o, c, cloud(dim, 5u + static_cast<unsigned>(dim), true, false), true);
+      const ParticleState& s = p.s;
+      const MaterialTable& table = p.interactor->materials();
       Derivatives d;
       d.with_tau = visco == 2;
-      interactor->compute(s, cells, d, nullptr);
+      p.interactor->compute(s, p.cells, d, nullptr);
       double total[3] = {}, scale[3] = {}, on_body[3] = {};
       for (std::size_t a = 0; a < s.owned; ++a) {
         const Material& m = table[s.material[a]];
         for (int q = 0; q < 3; ++q) {
           total[q] += m.mass * d.ace[3 * a + q];
-          scale[q] += m.mass * want[a].ace_abs[q];
+          scale[q] += m.mass * p.want[a].ace_abs[q];
           if (!m.fluid) on_body[q] += m.mass * d.ace[3 * a + q];
         }
       }
