@@ -6,6 +6,9 @@ namespace sph::solver {
 struct PhysicsConstants {
   float h = 0;
   float eta2 = 0;  ///< 0.01 h^2: keeps the 1/r^2 terms finite
+  /// The case's particle masses. The pair loop does not read these: it reads each
+  /// neighbour's mass from its record, filled from the material table
+  /// (solver/physics/materials.hpp), which make_interactor builds from the same masses.
   float mass_fluid = 0;
   float mass_bound = 0;
   float rho0 = 1000;
