@@ -8,6 +8,7 @@ add_library(gencase_core
   shape_vtk.cpp
   generate.cpp
   normals.cpp
+  floating_bodies.cpp
   # geometry: STL meshes
   stl_mesh.cpp
   stl_mesh_query.cpp

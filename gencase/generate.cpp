@@ -65,6 +65,7 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
                      "give <hswl value=\"...\" auto=\"false\"/> or a fluid with height");
   }
   set_initial_density(particles, grid, c, r.constants);
+  r.floatings = measure_floating_bodies(particles, c, c.lattice.dp);
   r.domain = resolve_domain(c.domain, particles.lower, particles.upper, r.constants.h, c.dim());
   for (int a = 0; a < 3; ++a) {
     if (r.domain[0][a] > particles.lower[a] || r.domain[1][a] < particles.upper[a]) {
@@ -74,9 +75,13 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
                        "widen <simulationdomain> (posmin/posmax) or use \"default\"");
     }
   }
-  if (c.parameters.boundary == 2) {
+  // mDBC's ghost nodes and the DEM contact's wall surfaces both come from the normals.
+  const bool dem = !c.floatings.empty() && c.parameters.rigid_algorithm == 2;
+  if (c.parameters.boundary == 2 || dem) {
     r.mdbc = true;
     r.normals = compute_boundary_normals(particles, grid, c, r.domain, 2.0 * r.constants.h);
+  }
+  if (c.parameters.boundary == 2) {
     if (r.normals.thin_wall > 0)
       r.warnings.push_back("mDBC: " + std::to_string(r.normals.thin_wall) +
                            " particles of fluid-facing wall layers have fewer than " +
@@ -128,6 +133,8 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
                       particles.arrays, 0);
   r.files.push_back("initial.h5");
   resolve_into_document(doc, c, r.constants, r.domain);
+  write_floating_bodies(doc, r.floatings);
+  inline_property_files(doc);
   doc.save((std::filesystem::path(outdir) / "case.xml").string());
   r.files.push_back("case.xml");
   r.seconds = timer.seconds();
@@ -136,7 +143,7 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
 
 std::string format_report(const GenerateReport& r) {
   std::ostringstream o;
-  char line[256];
+  char line[512];
   const ResolvedConstants& k = r.constants;
   std::uint64_t total = 0;
   for (auto n : r.counts) total += n;
@@ -165,6 +172,14 @@ std::string format_report(const GenerateReport& r) {
   std::snprintf(line, sizeof line, "Mass: fluid %.6g kg, bound %.6g kg; lattice nodes %llu\n",
                 k.massfluid, k.massbound, static_cast<unsigned long long>(r.lattice_nodes));
   o << line;
+  for (const FloatingBody& b : r.floatings) {
+    std::snprintf(line, sizeof line,
+                  "Floating mkbound %d: %llu particles, mass %.6g kg (%.6g per particle), centre "
+                  "(%.6g, %.6g, %.6g), inertia diagonal (%.6g, %.6g, %.6g) kg m^2\n",
+                  b.mkbound, static_cast<unsigned long long>(b.count), b.massbody, b.masspart,
+                  b.center.x, b.center.y, b.center.z, b.inertia[0], b.inertia[4], b.inertia[8]);
+    o << line;
+  }
   if (r.mdbc) {
     std::snprintf(line, sizeof line,
                   "mDBC normals: %llu boundary particles (%llu beyond reach of the fluid: zero); "

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "case/case_def.hpp"
+#include "gencase/floating_bodies.hpp"
 #include "gencase/normals.hpp"
 #include "gencase/particles.hpp"
 
@@ -21,8 +22,9 @@ struct GenerateReport {
   std::vector<std::string> files;  ///< written, relative to the run directory
   double seconds = 0;
   std::uint64_t particle_bytes = 0;  ///< size of the particle arrays
-  bool mdbc = false;                 ///< Boundary 2: normals computed (below) and written
+  bool mdbc = false;  ///< Boundary 2 or DEM contact: normals computed (below) and written
   NormalsReport normals;
+  std::vector<FloatingBody> floatings;  ///< one per <floating>, measured from its particles
 };
 
 /// Reads `case_path`, draws it, and writes `outdir`/case.xml, `outdir`/initial.h5 and

@@ -143,7 +143,10 @@ NormalsReport compute_boundary_normals(GeneratedParticles& p, const NodeGrid& gr
   // paddle's front). A code is never wet to its own particles.
   std::vector<std::uint8_t> moving_code(std::size_t{std::numeric_limits<NodeCode>::max()} + 1, 0);
   for (int code = c.mkfluid_count + 1; code < static_cast<int>(moving_code.size()); ++code)
-    moving_code[code] = c.is_moving_bound(code - c.mkfluid_count - 1) ? 1 : 0;
+    moving_code[code] =
+        c.is_moving_bound(code - c.mkfluid_count - 1) || c.floating_of(code - c.mkfluid_count - 1)
+            ? 1
+            : 0;
 
   // Nearest point of the wet cubes to each boundary particle, within reach.
   ParticleArrays& a = p.arrays;

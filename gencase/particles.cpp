@@ -16,6 +16,7 @@ ParticleType type_of(NodeCode code, const CaseDef& c, int* mk_local) {
     return ParticleType::kFluid;
   }
   *mk_local = code - c.mkfluid_count - 1;
+  if (c.floating_of(*mk_local)) return ParticleType::kFloating;
   return c.is_moving_bound(*mk_local) ? ParticleType::kMoving : ParticleType::kFixed;
 }
 

@@ -13,7 +13,8 @@
 # one), SAME_BITS_STEPS (default 40), SAME_BITS_TOUT (default 0.0005 s: several parts
 # within the steps), SAME_BITS_CASES (default: every *_Def.xml under cases/), SAME_BITS_WORK
 # (default: a new temporary folder, removed at the end unless SAME_BITS_KEEP=1).
-# Exits 0 when every file is identical, 1 when one differs (listed), 2 on usage errors.
+# A case the old gencase refuses (a scene of a feature the old commit lacks) is reported and
+# skipped. Exits 0 when every file is identical, 1 when one differs (listed), 2 on usage errors.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
@@ -54,6 +55,7 @@ mapfile -t defs < <(if [[ -n ${SAME_BITS_CASES:-} ]]; then printf '%s\n' $SAME_B
 
 status=0
 compared=0
+new_scenes=0
 # compare LABEL DIR_OLD DIR_NEW: every file the runs wrote, byte for byte.
 compare() {
   local label=$1 a=$2 b=$3 f
@@ -89,8 +91,13 @@ for def in "${defs[@]}"; do
   name=$(basename "$def" _Def.xml)
   c=$work/$name
   mkdir -p "$c"
-  "$old_gencase" "$def" "$c/old_base" -q > "$c/old_gencase.log" 2>&1
   "$new_gencase" "$def" "$c/new_base" -q > "$c/new_gencase.log" 2>&1
+  if ! "$old_gencase" "$def" "$c/old_base" -q > "$c/old_gencase.log" 2>&1; then
+    # A scene the old commit cannot run (a feature it lacks) has no old bits to keep.
+    echo "same_bits: $name is new (the old gencase refuses it: $(tail -1 "$c/old_gencase.log" | cut -c1-160)); not compared"
+    new_scenes=$((new_scenes + 1))
+    continue
+  fi
   compare "$name gencase" "$c/old_base" "$c/new_base"
   for config in "1 1" "1 2" "2 1" "3 1" "4 1"; do
     read -r ranks threads <<< "$config"
@@ -108,5 +115,5 @@ for def in "${defs[@]}"; do
   compare "$name restart 2 -> 3 ranks" "$c/old_r2t1" "$c/new_r2t1"
   echo "same_bits: $name done"
 done
-echo "same_bits: $compared files compared against ${old_sha:0:12}: $([[ $status == 0 ]] && echo 'all identical' || echo 'some differ')"
+echo "same_bits: $compared files compared against ${old_sha:0:12}: $([[ $status == 0 ]] && echo 'all identical' || echo 'some differ')$([[ $new_scenes == 0 ]] || echo "; $new_scenes new scene(s) not compared")"
 exit $status

@@ -9,6 +9,8 @@ add_library(solver_core STATIC
   physics/mdbc.cpp
   physics/shifting.cpp
   integrate/integrators.cpp
+  floating/rigid_body.cpp
+  floating/contact.cpp
   run/simulation.cpp
   run/run.cpp
   run/run_summary.cpp
@@ -22,6 +24,7 @@ add_library(solver_core STATIC
   modules/gauges.cpp
   modules/shifting.cpp
   modules/motion.cpp
+  modules/floating.cpp
   modules/damping.cpp
   modules/exclusion.cpp
   modules/balance.cpp

@@ -47,6 +47,10 @@ int main(int argc, char** argv) {
                  "pass's work per block, measured: neighbours within the support plus an eighth "
                  "of the candidates examined)")
       ->check(CLI::IsMember({"particles", "cost"}));
+  app.add_option("--floating-dt", o.floating_dt,
+                 "also a row of each floating body's floating/mkMK.csv every this many seconds "
+                 "of simulated time (default: at the outputs only)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--restart", o.restart, "continue from RUNDIR/checkpoint.h5 (any number of ranks)");
   app.add_flag("-q,--quiet", o.quiet, "no progress line and no log echo");
   app.set_version_flag("--version", std::string("solver (Breakwater) ") + sph::kVersion);

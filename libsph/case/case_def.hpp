@@ -75,6 +75,48 @@ struct MotionObject {
   int line = 0;
 };
 
+/// A <floating mkbound=..> of <floatings> (DualSPHysics 5.x): a rigid body made of the particles
+/// of one boundary mk, moved by the fluid (docs/CASE_XML.md, "Floating bodies"). What the XML
+/// leaves out is computed by gencase from the body's particles and written into the run
+/// directory's case.xml, so that the solver reads every value.
+struct FloatingDef {
+  int mkbound = 0;
+  int line = 0;
+  std::optional<double> rhopbody;  ///< the body's density (mass = rhopbody dp^dim n)
+  std::optional<double> massbody;  ///< the body's mass
+  std::optional<double> masspart;  ///< each particle's mass (massbody / n)
+  std::optional<Vec3> center;      ///< centre of mass
+  /// Inertia tensor about the centre of mass, row-major (diagonal from <inertia x y z>).
+  std::optional<std::array<double, 9>> inertia;
+  std::array<int, 3> translation_dof{1, 1, 1};  ///< 1: free, 0: fixed (world axes)
+  std::array<int, 3> rotation_dof{1, 1, 1};
+  Vec3 linearvelini{}, angularvelini{};
+  /// Imposed velocities (<linearvel>, <angularvel>): a given component replaces the computed
+  /// one; external forces (<linearforce>, <angularforce>) add to the fluid's.
+  std::array<std::optional<double>, 3> linearvel{}, angularvel{};
+  Vec3 linearforce{}, angularforce{};
+  std::string property;  ///< a material of the contact model (Floating_Materials.xml)
+};
+
+/// A contact material of <casedef><properties> (DualSPHysics's Floating_Materials.xml: a
+/// <propertyfile> or inline <property name> elements), for the floating bodies' DEM contact.
+struct ContactMaterial {
+  std::string name;
+  double young = 0;        ///< Young's modulus [Pa]
+  double poisson = 0;      ///< Poisson ratio
+  double restitution = 0;  ///< coefficient of restitution
+  double friction = 0;     ///< kinetic friction coefficient (Kfric)
+  std::string file;        ///< where it was defined (a materials file or the case)
+  int line = 0;
+};
+
+/// A <link mkbound=".." property=".."/> of <properties><links>.
+struct MaterialLink {
+  std::vector<int> mkbound;
+  std::string property;
+  int line = 0;
+};
+
 /// The whole case.
 struct CaseDef {
   std::string path;         ///< the XML it was read from
@@ -83,11 +125,19 @@ struct CaseDef {
   Constants constants;
   LatticeDefinition lattice;
   std::vector<MotionObject> motions;
+  std::vector<FloatingDef> floatings;
+  std::vector<ContactMaterial> contact_materials;
+  std::vector<MaterialLink> material_links;
   Parameters parameters;
   SimulationDomain domain;
 
   int dim() const { return lattice.dim(); }
   bool is_moving_bound(int mkbound) const;
+  /// The <floating> of boundary mk `mkbound`, or null.
+  const FloatingDef* floating_of(int mkbound) const;
+  /// The contact material of boundary mk `mkbound` (its floating's property, else its link),
+  /// or null.
+  const ContactMaterial* contact_material_of(int mkbound) const;
 };
 
 /// Physical constants fully resolved (DualSPHysics's formulas; docs/FORMATS.md).

@@ -1,6 +1,9 @@
 #include "case/case_reader.hpp"
 
 #include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <set>
 #include <string>
 
 #include "case/case_schema.hpp"
@@ -219,7 +222,315 @@ std::vector<MotionObject> read_motion_objects(const XmlDoc& doc, const XmlElemen
   return out;
 }
 
+/// <inertia x y z/> (diagonal), or <inertiafull v11=".." .. v33=".."/> (row-major, symmetric),
+/// checked positive definite.
+std::optional<std::array<double, 9>> read_inertia(const XmlDoc& doc, const XmlElement* f) {
+  const XmlElement* diag = optional_child(doc, f, "inertia");
+  const XmlElement* full = optional_child(doc, f, "inertiafull");
+  if (diag && full) doc.fail(full, "both <inertia> and <inertiafull> are given", "keep one");
+  if (!diag && !full) return std::nullopt;
+  std::array<double, 9> m{};
+  if (diag) {
+    check_attributes(doc, diag, {"x", "y", "z", "comment", "units_comment"});
+    const Vec3 v = attr_vec3(doc, diag);
+    m = {v.x, 0, 0, 0, v.y, 0, 0, 0, v.z};
+  } else {
+    check_attributes(doc, full,
+                     {"v11", "v12", "v13", "v21", "v22", "v23", "v31", "v32", "v33", "comment",
+                      "units_comment"});
+    const char* names[9] = {"v11", "v12", "v13", "v21", "v22", "v23", "v31", "v32", "v33"};
+    for (int k = 0; k < 9; ++k) m[k] = attr_double(doc, full, names[k]);
+    for (int i = 0; i < 3; ++i)
+      for (int j = i + 1; j < 3; ++j)
+        if (m[3 * i + j] != m[3 * j + i])
+          doc.fail(full,
+                   "the inertia tensor is not symmetric (v" + std::to_string(i + 1) +
+                       std::to_string(j + 1) + " differs from v" + std::to_string(j + 1) +
+                       std::to_string(i + 1) + ")",
+                   "give a symmetric tensor about the centre of mass, in kg m^2");
+  }
+  // Sylvester's criterion: the leading minors are positive.
+  const double d1 = m[0], d2 = m[0] * m[4] - m[1] * m[3];
+  const double d3 = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) +
+                    m[2] * (m[3] * m[7] - m[4] * m[6]);
+  if (!(d1 > 0 && d2 > 0 && d3 > 0))
+    doc.fail(diag ? diag : full, "the inertia tensor is not positive definite",
+             "give the body's moments of inertia about its centre of mass (kg m^2, all "
+             "positive), or leave the element out for gencase to compute them from the particles");
+  return m;
+}
+
+std::array<int, 3> read_dof(const XmlDoc& doc, const XmlElement* f, const char* name) {
+  std::array<int, 3> dof{1, 1, 1};
+  const XmlElement* e = optional_child(doc, f, name);
+  if (!e) return dof;
+  check_attributes(doc, e, {"x", "y", "z", "comment"});
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i) {
+    if (!has_attr(e, axes[i])) continue;
+    const long long v = attr_int(doc, e, axes[i]);
+    if (v != 0 && v != 1)
+      doc.fail(e,
+               std::string("<") + name + "> " + axes[i] + "=\"" + e->Attribute(axes[i]) +
+                   "\" is not a mask",
+               "use 1 (free) or 0 (fixed)");
+    dof[i] = static_cast<int>(v);
+  }
+  return dof;
+}
+
+/// <linearvel x=".." z=".."/>: the components given are imposed.
+std::array<std::optional<double>, 3> read_imposed(const XmlDoc& doc, const XmlElement* f,
+                                                  const char* name) {
+  std::array<std::optional<double>, 3> v{};
+  const XmlElement* e = optional_child(doc, f, name);
+  if (!e) return v;
+  if (!active_children(e).empty())
+    doc.fail(active_children(e).front(),
+             std::string("time series in <") + name + "> are not supported yet",
+             "give constant components as attributes x, y, z");
+  if (has_attr(e, "file"))
+    doc.fail(e, std::string("<") + name + " file=...> is not supported yet",
+             "give constant components as attributes x, y, z");
+  check_attributes(doc, e, {"x", "y", "z", "comment", "units_comment"});
+  const char* axes[3] = {"x", "y", "z"};
+  for (int i = 0; i < 3; ++i)
+    if (has_attr(e, axes[i])) v[i] = attr_double(doc, e, axes[i]);
+  return v;
+}
+
+Vec3 read_constant_vec(const XmlDoc& doc, const XmlElement* f, const char* name) {
+  const auto c = read_imposed(doc, f, name);
+  return {c[0].value_or(0), c[1].value_or(0), c[2].value_or(0)};
+}
+
+std::optional<double> read_positive_value(const XmlDoc& doc, const XmlElement* f,
+                                          const char* name) {
+  const XmlElement* e = optional_child(doc, f, name);
+  if (!e) return std::nullopt;
+  check_attributes(doc, e, {"value", "comment", "units_comment"});
+  const double v = attr_double(doc, e, "value");
+  if (!(v > 0) || !std::isfinite(v))
+    doc.fail(e, std::string("<") + name + "> value " + format_double(v) + " must be positive",
+             "give the body's mass in kg (or leave it out: gencase computes it)");
+  return v;
+}
+
+std::vector<FloatingDef> read_floatings(const XmlDoc& doc, const XmlElement* floatings,
+                                        const CaseDef& c) {
+  std::vector<FloatingDef> out;
+  if (!floatings) return out;
+  for (const XmlElement* e : active_children(floatings)) {
+    if (std::string(e->Name()) != "floating")
+      doc.fail(e, "<" + std::string(e->Name()) + "> inside <floatings> is not supported",
+               "write one <floating mkbound=\"..\"> per body");
+    check_attributes(doc, e, {"mkbound", "rhopbody", "property", "comment"});
+    for (const XmlElement* child : active_children(e)) {
+      static const std::set<std::string> known = {
+          "massbody",       "masspart",    "center",       "inertia",       "inertiafull",
+          "translationDOF", "rotationDOF", "linearvelini", "angularvelini", "linearvel",
+          "angularvel",     "linearforce", "angularforce"};
+      if (!known.count(child->Name()))
+        doc.fail(child, "<" + std::string(child->Name()) + "> inside <floating> is not supported",
+                 "see docs/CASE_XML.md, \"Floating bodies\", for the elements read");
+    }
+    FloatingDef f;
+    f.line = e->GetLineNum();
+    f.mkbound = static_cast<int>(attr_int(doc, e, "mkbound"));
+    if (f.mkbound < 0 || f.mkbound >= c.mkbound_count)
+      doc.fail(e, "floating mkbound=" + std::to_string(f.mkbound) + " is not a boundary mk",
+               "use an mkbound from 0 to " + std::to_string(c.mkbound_count - 1) +
+                   " (a floating body is made of boundary particles)");
+    for (const FloatingDef& prev : out)
+      if (prev.mkbound == f.mkbound)
+        doc.fail(e, "mkbound " + std::to_string(f.mkbound) + " has two <floating>",
+                 "keep one (the other is at line " + std::to_string(prev.line) + ")");
+    if (c.is_moving_bound(f.mkbound))
+      doc.fail(e, "mkbound " + std::to_string(f.mkbound) + " is both floating and in <motion>",
+               "a body either moves as prescribed or with the water: remove one");
+    if (has_attr(e, "rhopbody")) {
+      f.rhopbody = attr_double(doc, e, "rhopbody");
+      if (!(*f.rhopbody > 0) || !std::isfinite(*f.rhopbody))
+        doc.fail(e, "rhopbody " + format_double(*f.rhopbody) + " must be positive",
+                 "give the body's density in kg/m^3");
+    }
+    if (has_attr(e, "property")) f.property = attr_string(doc, e, "property");
+    f.massbody = read_positive_value(doc, e, "massbody");
+    f.masspart = read_positive_value(doc, e, "masspart");
+    if (!f.rhopbody && !f.massbody && !f.masspart)
+      doc.fail(e, "floating mkbound=" + std::to_string(f.mkbound) + " has no mass",
+               "give rhopbody=\"..\" (kg/m^3) or <massbody value=\"..\"/> (kg)");
+    if (const XmlElement* ce = optional_child(doc, e, "center")) {
+      check_attributes(doc, ce, {"x", "y", "z", "comment", "units_comment"});
+      f.center = attr_vec3(doc, ce);
+    }
+    f.inertia = read_inertia(doc, e);
+    f.translation_dof = read_dof(doc, e, "translationDOF");
+    f.rotation_dof = read_dof(doc, e, "rotationDOF");
+    f.linearvelini = read_constant_vec(doc, e, "linearvelini");
+    f.angularvelini = read_constant_vec(doc, e, "angularvelini");
+    f.linearvel = read_imposed(doc, e, "linearvel");
+    f.angularvel = read_imposed(doc, e, "angularvel");
+    f.linearforce = read_constant_vec(doc, e, "linearforce");
+    f.angularforce = read_constant_vec(doc, e, "angularforce");
+    out.push_back(f);
+  }
+  return out;
+}
+
+/// "0-1", "3", "2,5-7": the mkbound values of a link.
+std::vector<int> parse_mk_list(const XmlDoc& doc, const XmlElement* e, const std::string& text,
+                               int mkbound_count) {
+  std::vector<int> out;
+  std::size_t from = 0;
+  while (from <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', from), text.size());
+    const std::string item = text.substr(from, comma - from);
+    const std::size_t dash = item.find('-', 1);
+    long long a = 0, b = 0;
+    const bool ok = dash == std::string::npos
+                        ? parse_int(item, a) && (b = a, true)
+                        : parse_int(item.substr(0, dash), a) && parse_int(item.substr(dash + 1), b);
+    if (!ok || a < 0 || b < a || b >= mkbound_count)
+      doc.fail(e, "mkbound=\"" + text + "\" is not a list of boundary mk",
+               "write mkbound values from 0 to " + std::to_string(mkbound_count - 1) +
+                   " as \"2\", \"0-3\" or \"0-1,5\"");
+    for (long long k = a; k <= b; ++k) out.push_back(static_cast<int>(k));
+    from = comma + 1;
+  }
+  return out;
+}
+
+/// One <property name>: Young_Modulus, PoissonRatio, Restitution_Coefficient, Kfric.
+ContactMaterial read_contact_material(const XmlDoc& doc, const XmlElement* p) {
+  check_attributes(doc, p, {"name", "comment"});
+  ContactMaterial m;
+  m.name = attr_string(doc, p, "name");
+  m.file = doc.path();
+  m.line = p->GetLineNum();
+  for (const XmlElement* c : active_children(p)) {
+    const std::string name = c->Name();
+    if (name != "Young_Modulus" && name != "PoissonRatio" && name != "Restitution_Coefficient" &&
+        name != "Kfric")
+      doc.fail(c, "<" + name + "> in a contact material is not supported",
+               "a property holds <Young_Modulus>, <PoissonRatio>, <Restitution_Coefficient> and "
+               "<Kfric>");
+  }
+  const auto value = [&](const char* name, double lo, double hi, const char* what,
+                         bool lo_allowed = false) {
+    const XmlElement* e = optional_child(doc, p, name);
+    if (!e)
+      doc.fail(p, "property \"" + m.name + "\" has no <" + name + ">",
+               std::string("give ") + what + " as <" + name + " value=\"..\"/>");
+    check_attributes(doc, e, {"value", "comment", "units_comment"});
+    const double v = attr_double(doc, e, "value");
+    if (!((v > lo || (lo_allowed && v == lo)) && v <= hi))
+      doc.fail(e,
+               std::string("<") + name + "> " + format_double(v) + " is outside " +
+                   (lo_allowed ? "[" : "(") + format_double(lo) + ", " + format_double(hi) + "]",
+               std::string("give ") + what);
+    return v;
+  };
+  m.young = value("Young_Modulus", 0, 1e15, "Young's modulus in Pa (steel 2.1e11)");
+  m.poisson = value("PoissonRatio", -1, 0.4999, "the Poisson ratio (steel 0.3)");
+  m.restitution = value("Restitution_Coefficient", 0, 1, "the coefficient of restitution");
+  m.friction = value("Kfric", 0, 100, "the kinetic friction coefficient", true);
+  return m;
+}
+
+/// <properties>: materials from <propertyfile file path> (relative to the case's folder) and
+/// inline <property>, and the <links> of boundary mk to them.
+void read_properties(const XmlDoc& doc, const XmlElement* props, CaseDef& c) {
+  if (!props) return;
+  for (const XmlElement* e : active_children(props)) {
+    const std::string name = e->Name();
+    if (name == "property") {
+      c.contact_materials.push_back(read_contact_material(doc, e));
+    } else if (name == "propertyfile") {
+      check_attributes(doc, e, {"file", "path", "comment"});
+      const std::filesystem::path file =
+          std::filesystem::path(doc.path()).parent_path() / attr_string(doc, e, "file");
+      if (!std::filesystem::exists(file))
+        doc.fail(e, "the materials file " + file.string() + " does not exist",
+                 "put it next to the case XML or correct file=\"..\"");
+      const XmlDoc mats = XmlDoc::load(file.string());
+      const std::string path = has_attr(e, "path") ? attr_string(doc, e, "path") : "materials";
+      const XmlElement* root = mats.doc().RootElement();
+      if (!root || path != root->Name())
+        doc.fail(e, "the materials file " + file.string() + " has no root element <" + path + ">",
+                 "path=\"..\" names the element that holds the <property> elements");
+      for (const XmlElement* p : active_children(root)) {
+        if (std::string(p->Name()) != "property")
+          mats.fail(p, "<" + std::string(p->Name()) + "> in a materials file is not supported",
+                    "a materials file holds <property name=\"..\"> elements");
+        c.contact_materials.push_back(read_contact_material(mats, p));
+      }
+    } else if (name == "links") {
+      for (const XmlElement* l : active_children(e)) {
+        if (std::string(l->Name()) != "link")
+          doc.fail(l, "<" + std::string(l->Name()) + "> inside <links> is not supported",
+                   "write <link mkbound=\"..\" property=\"..\"/>");
+        check_attributes(doc, l, {"mkbound", "property", "comment"});
+        MaterialLink link;
+        link.line = l->GetLineNum();
+        link.property = attr_string(doc, l, "property");
+        link.mkbound = parse_mk_list(doc, l, attr_string(doc, l, "mkbound"), c.mkbound_count);
+        c.material_links.push_back(link);
+      }
+    } else {
+      doc.fail(e, "<" + name + "> inside <properties> is not supported",
+               "<properties> holds <propertyfile>, <property> and <links>");
+    }
+  }
+  // Every name is defined once, and every link and floating names a defined one.
+  for (std::size_t i = 0; i < c.contact_materials.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (c.contact_materials[i].name == c.contact_materials[j].name)
+        throw InputError({c.contact_materials[i].file, c.contact_materials[i].line, "property"},
+                         "property \"" + c.contact_materials[i].name + "\" is defined twice",
+                         "keep one (the other is at " + c.contact_materials[j].file + ":" +
+                             std::to_string(c.contact_materials[j].line) + ")");
+}
+
+void check_property_names(const XmlDoc& doc, const CaseDef& c) {
+  const auto defined = [&](const std::string& name) {
+    for (const ContactMaterial& m : c.contact_materials)
+      if (m.name == name) return true;
+    return false;
+  };
+  for (const MaterialLink& l : c.material_links)
+    if (!defined(l.property))
+      throw InputError({doc.path(), l.line, "link"},
+                       "property \"" + l.property + "\" is not defined",
+                       "define it in a <property name=\"" + l.property +
+                           "\"> or a <propertyfile> of <properties>");
+  for (const FloatingDef& f : c.floatings)
+    if (!f.property.empty() && !defined(f.property))
+      throw InputError({doc.path(), f.line, "floating"},
+                       "floating mkbound=" + std::to_string(f.mkbound) + ": property \"" +
+                           f.property + "\" is not defined",
+                       "define it in <casedef><properties> (a <property> or a <propertyfile>)");
+}
+
 }  // namespace
+
+const ContactMaterial* CaseDef::contact_material_of(int mkbound) const {
+  std::string name;
+  if (const FloatingDef* f = floating_of(mkbound)) name = f->property;
+  if (name.empty())
+    for (const MaterialLink& l : material_links)
+      for (int mk : l.mkbound)
+        if (mk == mkbound) name = l.property;
+  for (const ContactMaterial& m : contact_materials)
+    if (!name.empty() && m.name == name) return &m;
+  return nullptr;
+}
+
+const FloatingDef* CaseDef::floating_of(int mkbound) const {
+  for (const FloatingDef& f : floatings)
+    if (f.mkbound == mkbound) return &f;
+  return nullptr;
+}
 
 bool CaseDef::is_moving_bound(int mkbound) const {
   for (const MotionObject& m : motions) {
@@ -247,6 +558,9 @@ CaseDef read_case(const XmlDoc& doc) {
   const XmlElement* geometry = required_child(doc, casedef, "geometry");
   c.lattice = read_definition(doc, required_child(doc, geometry, "definition"));
   c.motions = read_motion_objects(doc, optional_child(doc, casedef, "motion"), c.mkbound_count);
+  c.floatings = read_floatings(doc, optional_child(doc, casedef, "floatings"), c);
+  read_properties(doc, optional_child(doc, casedef, "properties"), c);
+  check_property_names(doc, c);
   const XmlElement* execution = optional_child(doc, root, "execution");
   const XmlElement* params = execution ? optional_child(doc, execution, "parameters") : nullptr;
   c.parameters = read_parameters(doc, params);

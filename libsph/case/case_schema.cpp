@@ -15,7 +15,7 @@ struct Rule {
 const std::map<std::string, Rule>& rules() {
   static const std::map<std::string, Rule> r = {
       {"case", {{"casedef", "execution"}}},
-      {"casedef", {{"constantsdef", "mkconfig", "geometry", "motion", "floatings"}}},
+      {"casedef", {{"constantsdef", "mkconfig", "geometry", "motion", "floatings", "properties"}}},
       {"constantsdef",
        {{"lattice", "gravity", "rhop0", "gamma", "cflnumber", "rhopgradient", "hswl", "speedsystem",
          "coefsound", "speedsound", "coefh", "hdp", "h", "b", "massbound", "massfluid"}}},
@@ -25,7 +25,9 @@ const std::map<std::string, Rule>& rules() {
       {"commands", {{"mainlist"}}},
       {"mainlist", {{}, true}},  // gencase checks each command
       {"motion", {{"objreal"}}},
-      {"objreal", {{}, true}},  // motion segments: the solver's motion reader
+      {"floatings", {{}, true}},   // the case reader checks each <floating>
+      {"properties", {{}, true}},  // and the contact materials
+      {"objreal", {{}, true}},     // motion segments: the solver's motion reader
       {"execution", {{"special", "parameters"}}},
       {"special", {{"gauges", "wavepaddles", "damping"}}},
       {"gauges", {{}, true}},
@@ -42,7 +44,6 @@ const std::map<std::string, std::string>& not_yet() {
   static const std::map<std::string, std::string> n = {
       {"list", "named <list> command lists"},
       {"runlist", "<runlist> command lists"},
-      {"floatings", "floating bodies"},
   };
   return n;
 }
@@ -61,9 +62,6 @@ void check(const XmlDoc& doc, const XmlElement* e) {
       doc.fail(c, "<" + name + "> inside <" + e->Name() + "> is not supported",
                "see docs/CASE_XML.md for the elements Breakwater reads; rename it <_" + name +
                    "> to comment it out");
-    }
-    if (name == "floatings" && !active_children(c).empty()) {
-      doc.fail(c, "floating bodies are not supported yet", "remove the <floating> elements");
     }
     check(doc, c);
   }

@@ -379,6 +379,46 @@ void read_attribute(hid_t loc, const char* name, H5T_class_t cls, hid_t mem_type
   check(H5Aread(attr.get(), mem_type, out), "cannot read " + what);
 }
 
+void write_double_array_attribute(hid_t loc, const char* name, const std::vector<double>& values) {
+  const hsize_t n = values.size();
+  Id space(check_id(n == 0 ? H5Screate(H5S_NULL) : H5Screate_simple(1, &n, nullptr),
+                    "cannot create a dataspace"),
+           H5Sclose);
+  Id attr(check_id(H5Acreate2(loc, name, H5T_IEEE_F64LE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                   std::string("cannot create attribute '") + name + "'"),
+          H5Aclose);
+  if (n > 0)
+    check(H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, values.data()),
+          std::string("cannot write attribute '") + name + "'");
+}
+
+std::vector<double> read_double_array_attribute(hid_t loc, const char* name,
+                                                const std::string& where) {
+  Id attr = open_attribute(loc, name, where);
+  Id type(check_id(H5Aget_type(attr.get()), "cannot read a type"), H5Tclose);
+  Id space(check_id(H5Aget_space(attr.get()), "cannot read a dataspace"), H5Sclose);
+  const std::string what = where + "attribute '" + name + "'";
+  if (H5Tget_class(type.get()) != H5T_FLOAT)
+    throw H5Failure(what + " must hold floating-point numbers");
+  const hssize_t n = H5Sget_simple_extent_npoints(space.get());
+  if (n < 0) throw H5Failure("cannot read the size of " + what);
+  std::vector<double> out(static_cast<std::size_t>(n));
+  if (n > 0) check(H5Aread(attr.get(), H5T_NATIVE_DOUBLE, out.data()), "cannot read " + what);
+  return out;
+}
+
+std::vector<std::string> attribute_names(hid_t loc, const std::string& prefix) {
+  std::pair<std::vector<std::string>, const std::string*> acc{{}, &prefix};
+  const auto visit = [](hid_t, const char* name, const H5A_info_t*, void* data) -> herr_t {
+    auto* a = static_cast<std::pair<std::vector<std::string>, const std::string*>*>(data);
+    if (std::string(name).rfind(*a->second, 0) == 0) a->first.emplace_back(name);
+    return 0;
+  };
+  check(H5Aiterate2(loc, H5_INDEX_NAME, H5_ITER_INC, nullptr, visit, &acc),
+        "cannot list the attributes");
+  return acc.first;
+}
+
 std::string read_string_attribute(hid_t loc, const char* name, const std::string& where) {
   Id attr = open_attribute(loc, name, where);
   Id type(check_id(H5Aget_type(attr.get()), "cannot read a type"), H5Tclose);

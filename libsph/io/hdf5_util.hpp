@@ -175,6 +175,12 @@ void write_string_attribute(hid_t loc, const char* name, const std::string& valu
 void read_attribute(hid_t loc, const char* name, H5T_class_t cls, hid_t mem_type, void* out,
                     const std::string& where = {});
 std::string read_string_attribute(hid_t loc, const char* name, const std::string& where = {});
+/// A one-dimensional attribute of doubles (IEEE little-endian in the file).
+void write_double_array_attribute(hid_t loc, const char* name, const std::vector<double>& values);
+std::vector<double> read_double_array_attribute(hid_t loc, const char* name,
+                                                const std::string& where = {});
+/// The names of the attributes of `loc` that start with `prefix`, in the file's order.
+std::vector<std::string> attribute_names(hid_t loc, const std::string& prefix);
 
 // ---- implementation of on_rank0
 

@@ -16,6 +16,7 @@ std::unique_ptr<StepModule> make_trace_module(const Run& run);      ///< BREAKWA
 std::unique_ptr<StepModule> make_gauge_module(const Run& run);      ///< <special><gauges>
 std::unique_ptr<StepModule> make_shifting_module(const Run& run);   ///< Shifting 1 to 3
 std::unique_ptr<StepModule> make_motion_module(const Run& run);     ///< <motion>, wave paddles
+std::unique_ptr<StepModule> make_floating_module(const Run& run);   ///< <floatings>
 std::unique_ptr<StepModule> make_damping_module(const Run& run);    ///< <damping>
 std::unique_ptr<StepModule> make_exclusion_module(const Run& run);  ///< always
 std::unique_ptr<StepModule> make_balance_module(const Run& run);    ///< several ranks

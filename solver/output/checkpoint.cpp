@@ -145,6 +145,8 @@ void write_extras(hid_t file, const Checkpoint& c, const std::vector<std::uint64
   });
   h5::Id group = h5::create_group(file, "excluded");
   write_excluded_table(group.get(), c.excluded, comm);
+  for (const auto& [name, values] : c.modules)
+    h5::write_double_array_attribute(file, ("module_" + name).c_str(), values);
 }
 
 /// Reads the added attributes, this rank's rows `rows` of the history datasets and the whole
@@ -184,6 +186,8 @@ void read_extras(hid_t file, Checkpoint& c, h5::Rows rows, const IoComm& comm) {
                             "cannot open group 'excluded' (is it a group?)"),
                H5Gclose);
   c.excluded = read_excluded_table(group.get(), "group 'excluded': ", comm);
+  for (const std::string& name : h5::attribute_names(file, "module_"))
+    c.modules[name.substr(7)] = h5::read_double_array_attribute(file, name.c_str(), "root ");
 }
 
 }  // namespace

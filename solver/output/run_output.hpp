@@ -9,6 +9,7 @@
 // reach every rank together. The files hold the same bytes for any number of ranks.
 
 #include <cstdint>
+#include <map>
 #include <span>
 #include <string>
 #include <utility>
@@ -88,6 +89,9 @@ struct Checkpoint {
   std::uint64_t dt_clamped = 0;  ///< steps where dt was raised to DtMin
   ParticleState state;           ///< owned rows (pos/vel/rho/type/id/mk and histories); see below
   std::vector<ExcludedParticle> excluded;
+  /// What a step module keeps beyond the particles (StepModule::save), by module name: the
+  /// same on every rank; each a root attribute "module_NAME" of doubles (none when empty).
+  std::map<std::string, std::vector<double>> modules;
 };
 
 /// Writes RUNDIR/checkpoint.h5 atomically, rows in id order; the history arrays that are

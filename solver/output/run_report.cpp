@@ -181,6 +181,20 @@ std::string run_json_text(const RunSummary& s) {
              ", \"migrated_out\": " + json_integer(r.migrated_out) + "}";
   }
   field("per_rank", ranks + (s.per_rank.empty() ? "]" : "\n  ]"));
+  if (!s.floating.empty()) {
+    const auto vec = [](const std::array<double, 3>& v) {
+      return "[" + json_number(v[0]) + ", " + json_number(v[1]) + ", " + json_number(v[2]) + "]";
+    };
+    std::string bodies = "[";
+    for (const FloatingFigures& f : s.floating)
+      bodies += std::string(bodies.size() > 1 ? "," : "") +
+                "\n    {\"mkbound\": " + json_integer(f.mkbound) +
+                ", \"center\": " + vec(f.center) +
+                ", \"displacement\": " + json_number(f.displacement) +
+                ", \"angles_deg\": " + vec(f.angles_deg) +
+                ", \"max_speed\": " + json_number(f.max_speed) + "}";
+    field("floating", bodies + "\n  ]");
+  }
   return j + "\n}\n";
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // run.log (for people), run.json (for scripts) and the progress line.
 
+#include <array>
 #include <cstdint>
 #include <cstdio>
 #include <map>
@@ -40,6 +41,15 @@ struct RankFigures {
 };
 
 /// The figures of a run, written to RUNDIR/run.json atomically.
+/// A floating body's figures at the end of the run (run.json "floating").
+struct FloatingFigures {
+  int mkbound = 0;
+  std::array<double, 3> center{};      ///< the centre of mass at the end
+  double displacement = 0;             ///< of the centre from t = 0
+  std::array<double, 3> angles_deg{};  ///< roll, pitch, yaw at the end
+  double max_speed = 0;                ///< of the centre, over the steps of this run
+};
+
 struct RunSummary {
   std::uint64_t particles = 0;  ///< at the start
   std::uint64_t fluid_particles = 0;
@@ -64,6 +74,7 @@ struct RunSummary {
   double halo_passes_hidden =
       0;  ///< fraction of passes whose halo had arrived when interior work ended
   std::vector<RankFigures> per_rank;
+  std::vector<FloatingFigures> floating;  ///< written only when the case has floating bodies
 };
 void write_run_json(const std::string& rundir, const RunSummary& s);
 /// The JSON text write_run_json writes: one flat object, `excluded` a nested object.

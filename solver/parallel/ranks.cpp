@@ -24,6 +24,10 @@ template <>
 MPI_Datatype mpi_type<std::uint64_t>() {
   return MPI_UINT64_T;
 }
+template <>
+MPI_Datatype mpi_type<std::int64_t>() {
+  return MPI_INT64_T;
+}
 
 }  // namespace
 
@@ -60,6 +64,7 @@ template void Ranks::max<double>(std::span<double>) const;
 template void Ranks::max<std::uint64_t>(std::span<std::uint64_t>) const;
 template void Ranks::sum<int>(std::span<int>) const;
 template void Ranks::sum<std::uint64_t>(std::span<std::uint64_t>) const;
+template void Ranks::sum<std::int64_t>(std::span<std::int64_t>) const;
 template void Ranks::sum<double>(std::span<double>) const;
 
 std::uint64_t Ranks::exclusive_sum(std::uint64_t v) const {

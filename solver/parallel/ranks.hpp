@@ -27,8 +27,8 @@ class Ranks {
   IoComm io() const { return parallel_ ? IoComm::over(comm_) : IoComm::serial(); }
 
   /// Every rank gets the element-wise maximum / sum of `v` over the ranks (in place). T is
-  /// int, float, double or std::uint64_t. A maximum does not depend on the order of the
-  /// ranks; nor does a sum of integers (the solver sums no floating-point value this way).
+  /// int, float, double, std::uint64_t or std::int64_t. A maximum does not depend on the order of
+  /// the ranks; nor does a sum of integers (the solver sums no floating-point value this way).
   template <class T>
   void max(std::span<T> v) const;
   template <class T>

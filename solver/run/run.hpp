@@ -7,6 +7,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -42,6 +43,7 @@ struct RunOptions {
   MPI_Comm comm = MPI_COMM_WORLD;
   double balance_tolerance = 1.2;      ///< repartition when max/mean particles per rank passes this
   std::int64_t balance_interval = 10;  ///< at least this many steps between repartitions
+  double floating_dt = 0;              ///< > 0: floating bodies' rows at this interval too
   bool balance_by_cost =
       false;  ///< weigh blocks by measured cost (candidate neighbours), not particles
 };
@@ -101,6 +103,9 @@ struct Run {
   std::int64_t verlet_counter = 0;
   double dt_previous = 0;
   std::uint64_t dt_clamped = 0;
+  /// A module's limit on this step's dt, set after pass 0 (the same on every rank): the
+  /// floating bodies' contacts. Applied after DtRule (DtMin does not raise it).
+  double dt_limit = std::numeric_limits<double>::infinity();
   int next_part = 0;
   double next_output_time = 0;
 

@@ -103,7 +103,7 @@ double Simulation::step() {
     r.figures.communication_seconds += t.seconds();
   }
   bool clamped = false;
-  const double dt = r.dt_rule.compute(r.derivatives, &clamped);
+  const double dt = std::min(r.dt_rule.compute(r.derivatives, &clamped), r.dt_limit);
   if (clamped) ++r.dt_clamped;
   const double t0 = r.time;
   if (r.symplectic()) {

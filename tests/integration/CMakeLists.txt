@@ -8,7 +8,8 @@ set(case_counts
   "still_water_3d 18160 8640"
   "stokes_layer2d 1559 1010"
   "waveflume2d 6075 4860"
-  "breakwater2d 5954 2475")
+  "breakwater2d 5954 2475"
+  "floating_box2d 3798 2886")
 foreach(entry ${case_counts})
   separate_arguments(fields UNIX_COMMAND "${entry}")
   list(GET fields 0 name)
@@ -97,3 +98,40 @@ add_test(NAME solver_dtmin_warning
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/solver_dtmin_warning.sh $<TARGET_FILE:gencase> $<TARGET_FILE:solver>
                  ${PROJECT_SOURCE_DIR}/tests/mpi_solver/cases/dambreak2d_mpi_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/dtmin_warning)
 set_tests_properties(solver_dtmin_warning PROPERTIES LABELS "integration" TIMEOUT 120)
+
+# A floating box of relative density 0.5 (cases/floating_box2d) settles to its Archimedes draft:
+# the short version of validation_floating_buoyancy_2d (2 s, the mean over the second second).
+# The limit, dp / 2, is the resolution of the SPH free surface (docs/VALIDATION.md).
+add_test(NAME floating_buoyancy_2d_short
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/validation/floating_buoyancy.py
+                 --case ${PROJECT_SOURCE_DIR}/cases/floating_box2d/floating_box2d_Def.xml
+                 --gencase $<TARGET_FILE:gencase> --solver $<TARGET_FILE:solver> --threads 2
+                 --tmax 2 --window 1 --tol-dp 0.5 --rerun
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/floating_buoyancy_work
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/floating_buoyancy)
+set_tests_properties(floating_buoyancy_2d_short PROPERTIES LABELS "integration" TIMEOUT 600
+                     PROCESSORS 2 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# DEM contact of floating bodies in air (tests/validation/floating_contact.py, docs/VALIDATION.md,
+# "Contact"): the first bounce's restitution within 0.03 of the materials' 0.5 (the model gives
+# it for one contact; a face is many, sharing the mass); the slide's acceleration within 1 % of
+# g (sin 30 - 0.3 cos 30) (the flat wall contact has no bumps; 1 % is the fit's scatter bound);
+# the block on a 10 degree slope below 0.2 dp in 0.6 s (the damper's creep g sin dt M / m_t
+# is 0.08 dp there; without friction it would slide 31 dp); the stack's centres within 0.01 dp
+# of where they settled.
+set(contact_checks "bounce bounce 0.03" "slide slide 0.01" "stick stick 0.2" "stack rest 0.01")
+foreach(entry ${contact_checks})
+  separate_arguments(fields UNIX_COMMAND "${entry}")
+  list(GET fields 0 case)
+  list(GET fields 1 scenario)
+  list(GET fields 2 tol)
+  add_test(NAME floating_contact_${case}
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/validation/floating_contact.py
+                   --case ${PROJECT_SOURCE_DIR}/tests/validation/cases/contact_${case}2d_Def.xml
+                   --scenario ${scenario} --tol ${tol} --rerun
+                   --gencase $<TARGET_FILE:gencase> --solver $<TARGET_FILE:solver> --threads 2
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/floating_contact_work
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/floating_contact)
+  set_tests_properties(floating_contact_${case} PROPERTIES LABELS "integration" TIMEOUT 600
+                       PROCESSORS 2 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+endforeach()

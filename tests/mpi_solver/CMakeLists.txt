@@ -46,6 +46,17 @@ mpi_ranks_test(mpi_solver_ranks_shift dambreak2d_shift_mpi_Def.xml ranks_shift "
 mpi_ranks_test(mpi_solver_ranks_shift_nobound dambreak2d_shift_nobound_mpi_Def.xml ranks_shift_nobound "3" 1.01 5)
 set_tests_properties(mpi_solver_ranks_shift mpi_solver_ranks_shift_nobound PROPERTIES ENVIRONMENT "EXPECT_POSITIVE=shift_moved")
 mpi_restart_test(mpi_solver_restart_sps_2_to_3 dambreak2d_sps_mpi_Def.xml restart_sps 2 3 0.1)
+# Floating bodies: their particles cross subdomains, their force and torque are summed on a
+# fixed-point grid (the same bits for any partition), their state is in the checkpoint; in 3D
+# with mDBC (the normals turn with the body), Verlet, a spin about a non-principal axis and a
+# masked rotation.
+mpi_ranks_test(mpi_solver_ranks_floating_2d floating2d_mpi_Def.xml ranks_floating_2d "2 3" 1.01 5)
+mpi_ranks_test(mpi_solver_ranks_floating_3d floating3d_mdbc_mpi_Def.xml ranks_floating_3d "2 3" 1.01 5)
+mpi_restart_test(mpi_solver_restart_floating_2_to_3 floating2d_mpi_Def.xml restart_floating 2 3 0.1)
+# DEM contact (RigidAlgorithm 2): the contacts with the halo's walls (their normals carried)
+# and bodies, their counts and sums reduced over the ranks, the step they limit.
+mpi_ranks_test(mpi_solver_ranks_floating_dem floating2d_dem_mpi_Def.xml ranks_floating_dem "2 3" 1.01 5)
+mpi_restart_test(mpi_solver_restart_floating_dem_3_to_2 floating2d_dem_mpi_Def.xml restart_floating_dem 3 2 0.1)
 # A field declared in one line of the schema (the trace field) through sort, migration, halo,
 # refresh, restart at another rank count and the parts; mDBC's normals travel in the halo too.
 add_test(NAME mpi_solver_trace_field

@@ -61,6 +61,11 @@ for n in $counts; do
       cmp -s "$g" "$work/np$n/gauges/$(basename "$g")" || { echo "FAIL: $n ranks: gauges/$(basename "$g") differs from the 1-rank run"; status=1; }
     done
   fi
+  if [ -d "$work/np1/floating" ]; then
+    for g in "$work"/np1/floating/*.csv; do
+      cmp -s "$g" "$work/np$n/floating/$(basename "$g")" || { echo "FAIL: $n ranks: floating/$(basename "$g") differs from the 1-rank run"; status=1; }
+    done
+  fi
   if ! h5diff -q "$work/np1/checkpoint.h5" "$work/np$n/checkpoint.h5"; then
     echo "FAIL: $n ranks: checkpoint.h5 differs from the 1-rank run"; status=1
   fi

@@ -34,6 +34,12 @@ for g in "$work"/whole/gauges/*.csv; do
     echo "FAIL: gauges/$(basename "$g") differs between the uninterrupted run and the restarted one"
     diff "$g" "$work/split/gauges/$(basename "$g")" | head -5; status=1; }
 done
+for g in "$work"/whole/floating/*.csv; do
+  [ -f "$g" ] || continue
+  cmp -s "$g" "$work/split/floating/$(basename "$g")" || {
+    echo "FAIL: floating/$(basename "$g") differs between the uninterrupted run and the restarted one"
+    diff "$g" "$work/split/floating/$(basename "$g")" | head -5; status=1; }
+done
 total=$(ls "$work/whole/parts" | grep -c '^part_')
 [ "$total" -gt "$first_after" ] || { echo "FAIL: the restart wrote no part"; exit 1; }
 echo "checkpoint at $n ranks (t $thalf), restart at $m ranks: $compared parts identical to the uninterrupted 1-rank run ($((total - first_after)) written after the restart)"

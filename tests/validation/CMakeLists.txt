@@ -93,3 +93,25 @@ add_test(NAME validation_irregular_waves
 set_tests_properties(validation_irregular_waves PROPERTIES TIMEOUT 3600
                      LABELS validation RESOURCE_LOCK breakwater_cores
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# Floating bodies at rest (docs/VALIDATION.md, "Floating bodies"): a box of relative density
+# 0.5 in 2D and 3D and a sphere of 0.5 in 3D settle to their Archimedes draft; the mean draft
+# over the last second within dp / 2 of it, the resolution of the SPH free surface.
+set(floating_cases
+  "box2d box ${PROJECT_SOURCE_DIR}/cases/floating_box2d/floating_box2d_Def.xml"
+  "box3d box ${CMAKE_CURRENT_SOURCE_DIR}/cases/floating_box3d_Def.xml"
+  "sphere3d sphere ${CMAKE_CURRENT_SOURCE_DIR}/cases/floating_sphere3d_Def.xml")
+foreach(entry ${floating_cases})
+  separate_arguments(fields UNIX_COMMAND "${entry}")
+  list(GET fields 0 name)
+  list(GET fields 1 shape)
+  list(GET fields 2 def)
+  add_test(NAME validation_floating_buoyancy_${name}
+           COMMAND ${validation_python} ${CMAKE_CURRENT_SOURCE_DIR}/floating_buoyancy.py
+                   --case ${def} --shape ${shape} --window 1 --tol-dp 0.5 ${validation_tools}
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/floating_work
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/floating_buoyancy)
+  set_tests_properties(validation_floating_buoyancy_${name} PROPERTIES TIMEOUT 3600
+                       LABELS validation RESOURCE_LOCK breakwater_cores
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+endforeach()

@@ -48,10 +48,96 @@ TEST(CaseErrors, UnknownElementIsNotSupported) {
   expect_error(xml, line_of(xml, "<viscosity"), "not supported");
 }
 
-TEST(CaseErrors, FloatingBodiesAreNotSupportedYet) {
+/// A case with `floating` inside <floatings>; the error's line is the line of `at`.
+void expect_floating_error(const std::string& floating, const std::string& at,
+                           const std::string& words, const std::string& motion = "") {
   test::CaseText t;
-  t.casedef_extra = "<floatings>\n<floating mkbound=\"1\"/></floatings>";
-  expect_error(t.str(), 0, "not supported yet");
+  t.casedef_extra = motion + "<floatings>\n" + floating + "\n</floatings>";
+  const std::string xml = t.str();
+  expect_error(xml, line_of(xml, at), words);
+}
+
+TEST(CaseErrors, FloatingBodiesAreRead) {
+  test::CaseText t;
+  t.casedef_extra =
+      "<floatings>\n<floating mkbound=\"1\" rhopbody=\"500\">\n<center x=\"1\" y=\"2\" "
+      "z=\"3\"/>\n<inertia x=\"1\" y=\"2\" z=\"3\"/>\n<rotationDOF x=\"0\"/>\n<linearvel "
+      "z=\"0.5\"/>\n<linearforce x=\"2\"/>\n</floating>\n<floating mkbound=\"2\"><massbody "
+      "value=\"3\"/></floating>\n</floatings>";
+  const CaseDef c = read_case(XmlDoc::parse(t.str(), "good.xml"));
+  ASSERT_EQ(c.floatings.size(), 2u);
+  const FloatingDef& f = c.floatings[0];
+  EXPECT_EQ(*f.rhopbody, 500);
+  EXPECT_EQ(f.center->z, 3);
+  EXPECT_EQ((*f.inertia)[4], 2);
+  EXPECT_EQ(f.rotation_dof[0], 0);
+  EXPECT_EQ(f.rotation_dof[1], 1);
+  EXPECT_FALSE(f.linearvel[0].has_value());
+  EXPECT_EQ(*f.linearvel[2], 0.5);
+  EXPECT_EQ(f.linearforce.x, 2);
+  EXPECT_EQ(*c.floatings[1].massbody, 3);
+  EXPECT_EQ(c.floating_of(2), &c.floatings[1]);
+  EXPECT_EQ(c.floating_of(0), nullptr);
+}
+
+TEST(CaseErrors, FloatingWithoutMass) {
+  expect_floating_error("<floating mkbound=\"1\"/>", "<floating ", "has no mass");
+}
+
+TEST(CaseErrors, FloatingMkOutOfRange) {
+  expect_floating_error("<floating mkbound=\"240\" rhopbody=\"500\"/>", "<floating ",
+                        "not a boundary mk");
+}
+
+TEST(CaseErrors, FloatingTwice) {
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"500\"/>\n<floating mkbound=\"1\" rhopbody=\"9\"/>",
+      "rhopbody=\"9\"", "has two <floating>");
+}
+
+TEST(CaseErrors, FloatingAndMoving) {
+  expect_floating_error("<floating mkbound=\"1\" rhopbody=\"500\"/>", "<floating ",
+                        "both floating and in <motion>",
+                        "<motion><objreal ref=\"1\"><begin mov=\"1\"/></objreal></motion>\n");
+}
+
+TEST(CaseErrors, FloatingMassNotPositive) {
+  expect_floating_error("<floating mkbound=\"1\">\n<massbody value=\"-2\"/>\n</floating>",
+                        "<massbody", "must be positive");
+  expect_floating_error("<floating mkbound=\"1\" rhopbody=\"0\"/>", "<floating ",
+                        "must be positive");
+}
+
+TEST(CaseErrors, FloatingInertiaNotPositiveDefinite) {
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<inertia x=\"1\" y=\"-1\" z=\"1\"/>\n</floating>",
+      "<inertia", "not positive definite");
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<inertiafull v11=\"1\" v12=\"2\" v13=\"0\" "
+      "v21=\"2\" v22=\"1\" v23=\"0\" v31=\"0\" v32=\"0\" v33=\"1\"/>\n</floating>",
+      "<inertiafull", "not positive definite");
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<inertiafull v11=\"1\" v12=\"0.1\" v13=\"0\" "
+      "v21=\"0\" v22=\"1\" v23=\"0\" v31=\"0\" v32=\"0\" v33=\"1\"/>\n</floating>",
+      "<inertiafull", "not symmetric");
+}
+
+TEST(CaseErrors, FloatingMaskNotZeroOrOne) {
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<translationDOF x=\"2\"/>\n</floating>",
+      "<translationDOF", "is not a mask");
+}
+
+TEST(CaseErrors, FloatingTimeSeriesAreNotSupportedYet) {
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<linearvel file=\"v.csv\"/>\n</floating>",
+      "<linearvel", "not supported yet");
+}
+
+TEST(CaseErrors, FloatingUnknownChild) {
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<masss value=\"1\"/>\n</floating>", "<masss",
+      "not supported");
 }
 
 TEST(CaseErrors, StaggeredLatticeIsNotSupportedYet) {

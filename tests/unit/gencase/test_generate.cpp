@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "case/case_reader.hpp"
 #include "draw_helpers.hpp"
 #include "gencase/generate.hpp"
 #include "io/particle_file.hpp"
@@ -142,6 +143,59 @@ TEST(Generate, FluidShapeWithoutParticlesIsAnError) {
   t.mainlist +=
       R"(<setmkfluid mk="1"/><drawsphere radius="0.001"><point x="2.005" y="0" z="1.005"/></drawsphere>)";
   expect_rejected(t, "takes no lattice node");
+}
+
+TEST(Generate, FloatingBodyMassCentreAndInertiaFromItsParticles) {
+  // A solid box of 21 x 11 nodes (dp 0.01) in the water, of density 500: mass rhopbody dp^2
+  // n, centre the box's, inertia about y that of the solid box the particles stand for,
+  // M (W^2 + H^2) / 12 with W = 21 dp and H = 11 dp (each particle a cube of side dp).
+  const std::string dir = test::fresh_dir("generate_floating");
+  auto t = dam_break_2d();
+  t.mainlist +=
+      R"(<setmkbound mk="3"/><drawbox><boxfill>solid</boxfill><point x="0.4" y="-1" z="1.2"/><size x="0.2" y="2" z="0.1"/></drawbox>)";
+  t.casedef_extra = R"(<floatings><floating mkbound="3" rhopbody="500"/></floatings>)";
+  const std::string xml = test::write_text(dir + "/f_Def.xml", t.str());
+  const auto r = gencase::generate_case(xml, dir + "/run");
+  ASSERT_EQ(r.floatings.size(), 1u);
+  const gencase::FloatingBody& b = r.floatings[0];
+  EXPECT_EQ(b.count, 231u);
+  EXPECT_EQ(r.counts[static_cast<int>(ParticleType::kFloating)], 231u);
+  EXPECT_NEAR(b.masspart, 500 * 1e-4, 1e-15);
+  EXPECT_NEAR(b.massbody, 231 * 500 * 1e-4, 1e-12);
+  EXPECT_NEAR(b.center.x, 0.5, 1e-12);
+  EXPECT_NEAR(b.center.z, 1.25, 1e-12);
+  const double w = 0.21, h = 0.11;
+  EXPECT_NEAR(b.inertia[4], b.massbody * (w * w + h * h) / 12, 1e-12);
+  // The run directory's case.xml holds the values, and the solver reads them back exactly.
+  const CaseDef c = read_case(XmlDoc::load(dir + "/run/case.xml"));
+  ASSERT_EQ(c.floatings.size(), 1u);
+  EXPECT_EQ(*c.floatings[0].massbody, b.massbody);
+  EXPECT_EQ(*c.floatings[0].masspart, b.masspart);
+  EXPECT_EQ(c.floatings[0].center->z, b.center.z);
+  EXPECT_EQ((*c.floatings[0].inertia)[4], b.inertia[4]);
+  // Given values are kept.
+  t.casedef_extra =
+      R"(<floatings><floating mkbound="3"><massbody value="7"/><center x="0.45" y="0" z="1.2"/></floating></floatings>)";
+  const auto given =
+      gencase::generate_case(test::write_text(dir + "/g_Def.xml", t.str()), dir + "/run_given");
+  EXPECT_EQ(given.floatings[0].massbody, 7);
+  EXPECT_EQ(given.floatings[0].masspart, 7.0 / 231);
+  EXPECT_EQ(given.floatings[0].center.x, 0.45);
+}
+
+TEST(Generate, FloatingBodyWithoutParticlesIsAnError) {
+  auto t = dam_break_2d();
+  t.casedef_extra = R"(<floatings><floating mkbound="5" rhopbody="500"/></floatings>)";
+  expect_rejected(t, "has no particles");
+}
+
+TEST(Generate, FloatingMassesThatDisagreeAreAnError) {
+  auto t = dam_break_2d();
+  t.mainlist +=
+      R"(<setmkbound mk="3"/><drawbox><boxfill>solid</boxfill><point x="0.4" y="-1" z="1.2"/><size x="0.2" y="2" z="0.1"/></drawbox>)";
+  t.casedef_extra =
+      R"(<floatings><floating mkbound="3"><massbody value="7"/><masspart value="1"/></floating></floatings>)";
+  expect_rejected(t, "give one of <massbody> and <masspart>");
 }
 
 TEST(Generate, CaseWithoutFluidIsAnError) {

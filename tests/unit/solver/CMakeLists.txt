@@ -11,3 +11,4 @@ breakwater_add_test(test_mdbc SOURCES test_mdbc.cpp LIBS solver_core LABELS solv
 breakwater_add_test(test_particle_fields SOURCES test_particle_fields.cpp LIBS solver_core LABELS solver)
 breakwater_add_test(test_interaction_reference SOURCES test_interaction_reference.cpp LIBS solver_core LABELS solver)
 breakwater_add_test(test_materials SOURCES test_materials.cpp LIBS solver_core LABELS solver)
+breakwater_add_test(test_rigid_body SOURCES test_rigid_body.cpp LIBS solver_core LABELS solver)
