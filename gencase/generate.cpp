@@ -182,7 +182,8 @@ std::string format_report(const GenerateReport& r) {
   }
   if (r.mdbc) {
     std::snprintf(line, sizeof line,
-                  "mDBC normals: %llu boundary particles (%llu beyond reach of the fluid: zero); "
+                  "Boundary normals (mDBC, DEM contact): %llu boundary particles (%llu beyond "
+                  "reach of the fluid: zero); "
                   "wet lattice nodes %llu\n",
                   static_cast<unsigned long long>(r.normals.with_normal),
                   static_cast<unsigned long long>(r.normals.without),

@@ -200,6 +200,38 @@ class FloatingModule final : public StepModule {
     move(run, same);
   }
 
+  /// A body stays inside the simulation domain or the run stops (its particles would leave
+  /// the cell grid, and the fluid's exclusion does not take boundary particles). Collective.
+  void before_step(Run& run) override {
+    const SimulationDomain& d = run.case_def.domain;
+    const ParticleState& s = run.state;
+    std::vector<std::uint64_t> out(bodies_.size(), 0);
+    const int axes = run.constants.dim == 2 ? 2 : 3;
+    for (std::size_t r = 0; r < s.owned; ++r) {
+      const int b = body_of_[s.material[r]];
+      if (b < 0) continue;
+      for (int k = 0; k < axes; ++k) {
+        const int a = axes == 2 ? 2 * k : k;  // x and z in 2D
+        const double x = s.pos[3 * r + a];
+        if (x < d.posmin[a].absolute || x > d.posmax[a].absolute) {
+          ++out[static_cast<std::size_t>(b)];
+          break;
+        }
+      }
+    }
+    run.peers.sum(std::span<std::uint64_t>(out));
+    for (std::size_t b = 0; b < bodies_.size(); ++b)
+      if (out[b] > 0)
+        throw InputError(
+            {run.case_path, bodies_[b].def->line, "floating"},
+            format_text("floating mkbound=%d left the simulation domain at t %.6g s (%llu of its "
+                        "%llu particles outside)",
+                        bodies_[b].def->mkbound, run.time, static_cast<unsigned long long>(out[b]),
+                        static_cast<unsigned long long>(bodies_[b].count)),
+            "widen <simulationdomain> or keep the body inside the tank; the last part and "
+            "floating/mkMK.csv show where it went");
+  }
+
   void after_pass(Run& run, int pass) override {
     sum_loads(run);
     if (dem_) sum_contacts(run, pass);

@@ -135,3 +135,8 @@ foreach(entry ${contact_checks})
   set_tests_properties(floating_contact_${case} PROPERTIES LABELS "integration" TIMEOUT 600
                        PROCESSORS 2 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endforeach()
+add_test(NAME floating_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/floating_bad_input.sh $<TARGET_FILE:gencase> $<TARGET_FILE:solver>
+                 ${PROJECT_SOURCE_DIR}/tests/validation/cases/contact_bounce2d_Def.xml
+                 ${CMAKE_CURRENT_BINARY_DIR}/floating_bad_input)
+set_tests_properties(floating_bad_input PROPERTIES LABELS "integration" TIMEOUT 300)
