@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "case/case_reader.hpp"
@@ -11,6 +12,7 @@
 #include "core/timer.hpp"
 #include "gencase/mainlist.hpp"
 #include "gencase/shape_vtk.hpp"
+#include "io/atomic_file.hpp"
 #include "io/particle_file.hpp"
 
 namespace sph::gencase {
@@ -40,6 +42,36 @@ ParticleFileHeader header_for(const GenerateReport& r, const CaseDef& c) {
 
 }  // namespace
 
+/// The files the <motion> segments read (<file name>, relative to the case's folder), checked
+/// before anything is written.
+std::vector<std::pair<std::filesystem::path, std::string>> motion_files(const XmlDoc& doc) {
+  std::vector<std::pair<std::filesystem::path, std::string>> out;
+  const XmlElement* casedef = doc.root("case")->FirstChildElement("casedef");
+  const XmlElement* motion = casedef ? casedef->FirstChildElement("motion") : nullptr;
+  if (!motion) return out;
+  std::vector<const XmlElement*> todo = {motion};
+  while (!todo.empty()) {
+    const XmlElement* e = todo.back();
+    todo.pop_back();
+    for (const XmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+      todo.push_back(c);
+      if (std::string(c->Name()) != "file" || !c->Attribute("name")) continue;
+      const std::string name = c->Attribute("name");
+      const std::filesystem::path from = std::filesystem::path(doc.path()).parent_path() / name;
+      bool up = false;
+      for (const auto& part : std::filesystem::path(name)) up = up || part == "..";
+      if (std::filesystem::path(name).is_absolute() || up)
+        doc.fail(c, "motion file name=\"" + name + "\" is not a path below the case's folder",
+                 "put the file next to the case XML (or in a folder below it) and name it so");
+      if (!std::filesystem::is_regular_file(from))
+        doc.fail(c, "the motion file " + from.string() + " does not exist",
+                 "put it next to the case XML or correct name=\"..\"");
+      out.emplace_back(from, name);
+    }
+  }
+  return out;
+}
+
 GenerateReport generate_case(const std::string& case_path, const std::string& outdir) {
   Timer timer;
   XmlDoc doc = XmlDoc::load(case_path);
@@ -47,6 +79,7 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
   r.case_def = read_case(doc);
   const CaseDef& c = r.case_def;
 
+  const auto motion_inputs = motion_files(doc);
   NodeGrid grid(c.lattice, case_path);
   r.lattice_nodes = grid.node_count();
   MainlistResult drawn = run_mainlist(doc, c, grid);
@@ -132,6 +165,17 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
   write_particle_file((std::filesystem::path(outdir) / "initial.h5").string(), header_for(r, c),
                       particles.arrays, 0);
   r.files.push_back("initial.h5");
+  // The motion files go with the case (the solver reads them from the run directory).
+  for (const auto& [from, name] : motion_inputs) {
+    const std::filesystem::path to = std::filesystem::path(outdir) / name;
+    make_directory(to.parent_path().string());
+    std::ifstream in(from, std::ios::binary);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) throw IoError(from.string(), "cannot be read");
+    write_file_atomically(to.string(), text.str());
+    r.files.push_back(name);
+  }
   resolve_into_document(doc, c, r.constants, r.domain);
   write_floating_bodies(doc, r.floatings);
   inline_property_files(doc);

@@ -37,11 +37,31 @@ const char* kind_name(SegmentKind k) {
       return "mvrectsinu";
     case SegmentKind::kRotSinu:
       return "mvrotsinu";
+    case SegmentKind::kRectFile:
+      return "mvrectfile";
+    case SegmentKind::kRotFile:
+      return "mvrotfile";
   }
   return "?";
 }
 
 }  // namespace
+
+Vec3 MotionTable::at(double t) const {
+  if (t <= time.front()) return value.front();
+  if (t >= time.back()) return value.back();
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(time.begin(), time.end(), t) - time.begin() - 1);
+  const double f = (t - time[k]) / (time[k + 1] - time[k]);
+  return value[k] + (value[k + 1] - value[k]) * f;
+}
+
+Vec3 MotionTable::slope(double t) const {
+  if (t < time.front() || t >= time.back()) return {};
+  const std::size_t k =
+      static_cast<std::size_t>(std::upper_bound(time.begin(), time.end(), t) - time.begin() - 1);
+  return (value[k + 1] - value[k]) / (time[k + 1] - time[k]);
+}
 
 ObjectMotion::ObjectMotion(int mkbound, std::vector<MotionSegment> segments,
                            std::vector<MotionEvent> events, double horizon)
@@ -169,6 +189,8 @@ std::optional<ObjectMotion::Piece> ObjectMotion::next_piece(const MotionEvent& e
       break;
     case SegmentKind::kWait:
     case SegmentKind::kNull:
+    case SegmentKind::kRectFile:
+    case SegmentKind::kRotFile:
       break;
   }
   c.before = local_transform(p, p.length) * p.before;
@@ -228,10 +250,14 @@ RigidTransform ObjectMotion::local_transform(const Piece& p, double tau) const {
       }
       return RigidTransform::translation(d);
     }
+    case SegmentKind::kRectFile:
+      return RigidTransform::translation(s.table->at(tau) - s.table->value.front());
     case SegmentKind::kRot:
     case SegmentKind::kRotAce:
-    case SegmentKind::kRotSinu: {
+    case SegmentKind::kRotSinu:
+    case SegmentKind::kRotFile: {
       double angle = 0;
+      if (s.kind == SegmentKind::kRotFile) angle = s.table->at(tau).x - s.table->value.front().x;
       if (s.kind == SegmentKind::kRot) angle = st.ang_vel * tau;
       if (s.kind == SegmentKind::kRotAce) angle = st.ang_vel * tau + 0.5 * s.ang_ace * tau * tau;
       if (s.kind == SegmentKind::kRotSinu) {
@@ -266,10 +292,15 @@ RigidVelocity ObjectMotion::local_velocity(const Piece& p, double tau) const {
         }
       }
       break;
+    case SegmentKind::kRectFile:
+      v.linear = s.table->slope(tau);
+      break;
     case SegmentKind::kRot:
     case SegmentKind::kRotAce:
-    case SegmentKind::kRotSinu: {
+    case SegmentKind::kRotSinu:
+    case SegmentKind::kRotFile: {
       double rate = st.ang_vel;
+      if (s.kind == SegmentKind::kRotFile) rate = s.table->slope(tau).x;
       if (s.kind == SegmentKind::kRotAce) rate = st.ang_vel + s.ang_ace * tau;
       if (s.kind == SegmentKind::kRotSinu) {
         rate = s.ampl.x * kTwoPi * s.freq.x * std::cos(st.phase1 + kTwoPi * s.freq.x * tau);

@@ -1,7 +1,8 @@
 #pragma once
 // The motion of one <objreal>: DualSPHysics motion segments (wait, mvrect, mvrectace, mvrot,
-// mvrotace, mvrectsinu, mvrotsinu, mvnull) chained by `next` and started by <begin> events,
-// evaluated in closed form as T(t) so that a step needs no state beyond the time.
+// mvrotace, mvrectsinu, mvrotsinu, mvrectfile, mvrotfile, mvnull) chained by `next` and
+// started by <begin> events, evaluated in closed form as T(t) so that a step needs no state
+// beyond the time.
 //
 // Semantics (DualSPHysics JMotion, read from its source):
 // - <begin mov start [finish]> starts segment `mov` at `start`; `finish` (optional) stops the
@@ -14,11 +15,15 @@
 //   (mvrect's, or an accelerated segment's final velocity; 0 after any other kind); the
 //   sinusoidal kinds without <phase> continue the previous sinusoid's phase in the same way.
 // - Sinusoids displace by A (sin(phase + 2 pi f tau) - sin(phase)): they start where the body is.
+// - The file kinds read a table of time against position (mvrectfile) or angle (mvrotfile)
+//   whose time is the segment's own (tau), interpolated linearly and applied relative to the
+//   table's first row; before its first time and after its last the body holds there.
 // - Rotations turn by the right-hand rule about the direction axisp2 -> axisp1 (that is,
 //   clockwise seen from axisp2): JMatrix4::MatrixRot's convention.
 // - Increments are applied in time order: a later segment moves the body as the earlier ones
 //   left it; rotation axes are fixed in space.
 
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -26,7 +31,28 @@
 
 namespace sph::solver {
 
-enum class SegmentKind { kWait, kNull, kRect, kRectAce, kRot, kRotAce, kRectSinu, kRotSinu };
+enum class SegmentKind {
+  kWait,
+  kNull,
+  kRect,
+  kRectAce,
+  kRot,
+  kRotAce,
+  kRectSinu,
+  kRotSinu,
+  kRectFile,
+  kRotFile
+};
+
+/// A motion file's table: increasing times and a value per time (mvrectfile: x y z [m];
+/// mvrotfile: the angle in x [rad]).
+struct MotionTable {
+  std::vector<double> time;
+  std::vector<Vec3> value;
+  /// The value at `t` (linear; held before the first and after the last time) and the slope.
+  Vec3 at(double t) const;
+  Vec3 slope(double t) const;
+};
 
 /// One motion segment as read from case.xml, in SI units (angles in radians).
 struct MotionSegment {
@@ -34,21 +60,22 @@ struct MotionSegment {
   int next = 0;  ///< 0: none
   int line = 0;  ///< in case.xml, for messages
   SegmentKind kind = SegmentKind::kWait;
-  double duration = 0;        ///< s; < 0: instantaneous (see above)
-  Vec3 vel{};                 ///< mvrect vel, mvrectace velini [m/s]
-  Vec3 ace{};                 ///< mvrectace [m/s^2]
-  bool vel_prev = false;      ///< accelerated kinds without <velini>
-  Vec3 freq{};                ///< mvrectsinu per axis [Hz]; mvrotsinu uses freq.x
-  Vec3 ampl{};                ///< mvrectsinu [m]; mvrotsinu ampl.x [rad]
-  Vec3 phase{};               ///< [rad]; mvrotsinu uses phase.x
-  bool phase_prev = false;    ///< sinusoidal kinds without <phase>
-  double ang_vel = 0;         ///< mvrot vel, mvrotace velini [rad/s]
-  double ang_ace = 0;         ///< mvrotace [rad/s^2]
-  Vec3 axis_p1{}, axis_p2{};  ///< rotation axis points
+  double duration = 0;                       ///< s; < 0: instantaneous (see above)
+  Vec3 vel{};                                ///< mvrect vel, mvrectace velini [m/s]
+  Vec3 ace{};                                ///< mvrectace [m/s^2]
+  bool vel_prev = false;                     ///< accelerated kinds without <velini>
+  Vec3 freq{};                               ///< mvrectsinu per axis [Hz]; mvrotsinu uses freq.x
+  Vec3 ampl{};                               ///< mvrectsinu [m]; mvrotsinu ampl.x [rad]
+  Vec3 phase{};                              ///< [rad]; mvrotsinu uses phase.x
+  bool phase_prev = false;                   ///< sinusoidal kinds without <phase>
+  double ang_vel = 0;                        ///< mvrot vel, mvrotace velini [rad/s]
+  double ang_ace = 0;                        ///< mvrotace [rad/s^2]
+  Vec3 axis_p1{}, axis_p2{};                 ///< rotation axis points
+  std::shared_ptr<const MotionTable> table;  ///< the file kinds
 
   bool is_rotation() const {
     return kind == SegmentKind::kRot || kind == SegmentKind::kRotAce ||
-           kind == SegmentKind::kRotSinu;
+           kind == SegmentKind::kRotSinu || kind == SegmentKind::kRotFile;
   }
   bool displaces() const { return kind != SegmentKind::kWait && kind != SegmentKind::kNull; }
 };

@@ -1,6 +1,8 @@
 #include "solver/motion/object_motion_reader.hpp"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <stdexcept>
 
@@ -74,9 +76,91 @@ constexpr SegmentType kSegmentTypes[] = {
     {"wait", SegmentKind::kWait},           {"mvnull", SegmentKind::kNull},
     {"mvrect", SegmentKind::kRect},         {"mvrectace", SegmentKind::kRectAce},
     {"mvrot", SegmentKind::kRot},           {"mvrotace", SegmentKind::kRotAce},
-    {"mvrectsinu", SegmentKind::kRectSinu}, {"mvrotsinu", SegmentKind::kRotSinu}};
-constexpr const char* kNotYet[] = {"mvcir",     "mvcirace", "mvcirsinu", "mvrectfile",
-                                   "mvrotfile", "mvfile",   "mvpredef"};
+    {"mvrectsinu", SegmentKind::kRectSinu}, {"mvrotsinu", SegmentKind::kRotSinu},
+    {"mvrectfile", SegmentKind::kRectFile}, {"mvrotfile", SegmentKind::kRotFile}};
+constexpr const char* kNotYet[] = {"mvcir", "mvcirace", "mvcirsinu", "mvfile", "mvpredef"};
+
+/// <file name fields fieldtime ...>: a table of time against `columns` values (their field
+/// indices in `value_fields`, -1 for none: 0), read from the file relative to the case's folder.
+/// Fields are separated by spaces, tabs, commas or semicolons; lines before the first numeric
+/// one are headers.
+std::shared_ptr<const MotionTable> read_table(const XmlDoc& doc, const XmlElement* f,
+                                              int default_fields,
+                                              std::initializer_list<const char*> value_names,
+                                              std::initializer_list<int> defaults, double scale) {
+  std::vector<const char*> allowed = {"name", "fields", "fieldtime"};
+  for (const char* n : value_names) allowed.push_back(n);
+  for (const tinyxml2::XMLAttribute* a = f->FirstAttribute(); a; a = a->Next()) {
+    bool ok = false;
+    for (const char* n : allowed) ok = ok || std::string(a->Name()) == n;
+    if (!ok)
+      doc.fail(f, std::string("attribute ") + a->Name() + " of <file> is not supported",
+               "<file> takes name, fields, fieldtime and the value fields");
+  }
+  const std::string name = attr_string(doc, f, "name");
+  const std::filesystem::path path = std::filesystem::path(doc.path()).parent_path() / name;
+  const int fields = static_cast<int>(attr_int_or(doc, f, "fields", default_fields));
+  const int field_time = static_cast<int>(attr_int_or(doc, f, "fieldtime", 0));
+  std::vector<int> value_fields;
+  auto d = defaults.begin();
+  for (const char* n : value_names)
+    value_fields.push_back(static_cast<int>(attr_int_or(doc, f, n, *d++)));
+  for (int k : value_fields)
+    if (k >= fields || field_time < 0 || field_time >= fields)
+      doc.fail(f, "a field index is not below fields=\"" + std::to_string(fields) + "\"",
+               "number the fields of each line from 0");
+  std::ifstream in(path);
+  if (!in)
+    doc.fail(f, "the motion file " + path.string() + " cannot be read",
+             "put it next to the case XML (gencase copies it into the run directory)");
+  auto table = std::make_shared<MotionTable>();
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::vector<double> v;
+    std::string token;
+    bool numeric = true;
+    for (std::size_t k = 0; k <= line.size(); ++k) {
+      const char ch = k < line.size() ? line[k] : ' ';
+      if (ch == ' ' || ch == '\t' || ch == ',' || ch == ';' || ch == '\r') {
+        if (!token.empty()) {
+          double x = 0;
+          if (!parse_double(token, x)) numeric = false;
+          v.push_back(x);
+          token.clear();
+        }
+      } else {
+        token += ch;
+      }
+    }
+    if (v.empty()) continue;
+    const std::string where = path.string() + ":" + std::to_string(number);
+    if (!numeric) {
+      if (table->time.empty()) continue;  // a header
+      doc.fail(f, where + " is not a line of numbers",
+               "give " + std::to_string(fields) + " numbers per line after the header");
+    }
+    if (static_cast<int>(v.size()) < fields)
+      doc.fail(
+          f, where + " has " + std::to_string(v.size()) + " fields, not " + std::to_string(fields),
+          "give fields=\"..\" the number of values per line");
+    const double t = v[static_cast<std::size_t>(field_time)];
+    if (!table->time.empty() && !(t > table->time.back()))
+      doc.fail(f, where + ": time " + format_double(t) + " does not increase",
+               "sort the file by time, one line per time");
+    Vec3 value{};
+    for (std::size_t k = 0; k < value_fields.size(); ++k)
+      if (value_fields[k] >= 0)
+        value[static_cast<int>(k)] = v[static_cast<std::size_t>(value_fields[k])] * scale;
+    table->time.push_back(t);
+    table->value.push_back(value);
+  }
+  if (table->time.size() < 2)
+    doc.fail(f, "the motion file " + path.string() + " holds fewer than two times",
+             "give the motion at two times at least");
+  return table;
+}
 
 /// <name ang="..."/> (or another attribute), converted to radians when `degrees`.
 double angle_child(const XmlDoc& doc, const XmlElement* e, const char* name, const char* attr,
@@ -161,6 +245,17 @@ MotionSegment read_segment(const XmlDoc& doc, const XmlElement* e, SegmentKind k
       s.phase_prev = optional_child(doc, e, "phase") == nullptr;
       s.phase = child_vec3(doc, e, "phase", false) * (degrees ? kDegree : 1.0);
       break;
+    case SegmentKind::kRectFile:
+      check_children(doc, e, {"file"});
+      s.table = read_table(doc, required_child(doc, e, "file"), 4, {"fieldx", "fieldy", "fieldz"},
+                           {1, 2, 3}, 1.0);
+      break;
+    case SegmentKind::kRotFile:
+      check_children(doc, e, {"file", "axisp1", "axisp2"});
+      s.table = read_table(doc, required_child(doc, e, "file"), 2, {"fieldang"}, {1},
+                           degrees ? kDegree : 1.0);
+      read_axis(doc, e, s);
+      break;
     case SegmentKind::kRotSinu:
       check_children(doc, e, {"freq", "ampl", "phase", "axisp1", "axisp2"});
       s.freq.x = angle_child(doc, e, "freq", "v", false);
@@ -213,7 +308,8 @@ std::unique_ptr<ObjectMotion> read_objreal(const XmlDoc& doc, const XmlElement* 
       for (const char* later : kNotYet) {
         if (name == later)
           doc.fail(e, "motion segment <" + name + "> is not supported yet",
-                   "use wait, mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, mvrotsinu or mvnull");
+                   "use wait, mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, mvrotsinu, "
+                   "mvrectfile, mvrotfile or mvnull");
       }
       if (name == "obj" || name == "objreal") {
         doc.fail(e, "nested motion objects (<" + name + "> inside <objreal>) are not supported yet",
@@ -221,7 +317,7 @@ std::unique_ptr<ObjectMotion> read_objreal(const XmlDoc& doc, const XmlElement* 
       }
       doc.fail(e, "unknown motion segment type <" + name + ">: not supported",
                "the types are wait, mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, mvrotsinu, "
-               "mvnull and <begin>");
+               "mvrectfile, mvrotfile, mvnull and <begin>");
     }
     MotionSegment s = read_segment(doc, e, type->kind);
     for (std::size_t i = 0; i < segs.size(); ++i) {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 #include <random>
 
@@ -262,6 +264,92 @@ TEST(ObjectMotion, RelativeMoveKeepsTheVelocitysDifferenceFromTheBodys) {
   EXPECT_NEAR(vel[0] - plain_vel[0], start[0] - m.velocity(1, t0, {0, 0, 1}).x, 1e-6);
   EXPECT_EQ(vel[6], start[6]);  // a fixed row
   EXPECT_EQ(vel[8], start[8]);
+}
+
+}  // namespace
+}  // namespace sph::solver
+
+namespace sph::solver {
+namespace {
+
+/// A motion read from a case written to a folder of its own with the file `name` = `table`.
+MotionSet motion_with_file(const std::string& folder, const std::string& name,
+                           const std::string& table, const std::string& objreal) {
+  const std::string dir = std::string(BREAKWATER_BINARY_DIR) + "/test_motion_files/" + folder;
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/" + name) << table;
+  std::ofstream(dir + "/case.xml") << test::motion_case(objreal);
+  const XmlDoc doc = XmlDoc::load(dir + "/case.xml");
+  MotionOptions opt;
+  opt.time_max = 20;
+  return MotionSet::read(doc, read_case(doc), opt);
+}
+
+TEST(ObjectMotion, RectilinearFromAFileIsInterpolatedFromItsFirstRow) {
+  // Positions relative to the first row, linear between rows, held after the last; a header
+  // line and semicolons are read; the segment's time is the file's.
+  const MotionSet m = motion_with_file(
+      "rect", "paddle.csv", "time;x;y;z\n0;5;0;1\n1;5.5;0;1\n3;4.5;0;2\n",
+      R"(<objreal ref="1"><begin mov="1" start="1"/><mvrectfile id="1" duration="10">
+         <file name="paddle.csv" fields="4" fieldtime="0" fieldx="1" fieldy="2" fieldz="3"/>
+         </mvrectfile></objreal>)");
+  expect_near(at(m, 0.5, {0, 0, 0}), {0, 0, 0});
+  expect_near(at(m, 1.5, {0, 0, 0}), {0.25, 0, 0});
+  expect_near(at(m, 3.0, {0, 0, 0}), {0, 0, 0.5});
+  expect_near(at(m, 9.0, {0, 0, 0}), {-0.5, 0, 1});
+  expect_near(m.velocity(1, 1.5, {}), {0.5, 0, 0});
+  expect_near(m.velocity(1, 2.5, {}), {-0.5, 0, 0.5});
+  expect_near(m.velocity(1, 9.0, {}), {0, 0, 0});
+  expect_velocity_matches(m, 2.7);
+}
+
+TEST(ObjectMotion, RotationFromAFileTurnsAsMvrotDoes) {
+  // Angles in degrees against time, relative to the first; the same convention as <mvrot>:
+  // axisp1 (0, -1, 0) to axisp2 (0, 1, 0) turns x towards z for a positive angle.
+  const MotionSet m = motion_with_file(
+      "rot", "flap.dat", "0\t2\n1\t92\n2\t92\n",
+      R"(<objreal ref="1"><begin mov="1" start="0"/><mvrotfile id="1" duration="10" anglesunits="degrees">
+         <file name="flap.dat"/><axisp1 x="0" y="-1" z="0"/><axisp2 x="0" y="1" z="0"/>
+         </mvrotfile></objreal>)");
+  const MotionSet ref = motion_of(R"(<objreal ref="1"><begin mov="1" start="0"/>
+      <mvrot id="1" duration="1" anglesunits="degrees"><vel ang="90"/>
+      <axisp1 x="0" y="-1" z="0"/><axisp2 x="0" y="1" z="0"/></mvrot></objreal>)");
+  expect_near(at(m, 1.0, {1, 0, 0}), at(ref, 1.0, {1, 0, 0}));
+  expect_near(at(m, 0.5, {1, 0, 0.2}), at(ref, 0.5, {1, 0, 0.2}));
+  expect_near(m.velocity(1, 0.5, {1, 0, 0}), ref.velocity(1, 0.5, {1, 0, 0}));
+  expect_near(m.velocity(1, 1.5, {1, 0, 0}), {0, 0, 0});
+}
+
+TEST(ObjectMotion, MotionFilesThatCannotBeUsedAreRefused) {
+  const auto refused = [](const std::string& folder, const std::string& table,
+                          const std::string& words) {
+    try {
+      motion_with_file(
+          folder, "m.csv", table,
+          R"(<objreal ref="1"><begin mov="1" start="0"/><mvrectfile id="1" duration="1">
+                          <file name="m.csv"/></mvrectfile></objreal>)");
+      ADD_FAILURE() << "accepted; expected " << words;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(words), std::string::npos) << e.what();
+    }
+  };
+  refused("decreasing", "0 0 0 0\n1 1 0 0\n1 2 0 0\n", "does not increase");
+  refused("short", "0 0 0 0\n1 1 0\n", "has 3 fields, not 4");
+  refused("one_row", "0 0 0 0\n", "fewer than two times");
+  refused("bad_line", "0 0 0 0\n1 x 0 0\n", "is not a line of numbers");
+  try {
+    const std::string dir = std::string(BREAKWATER_BINARY_DIR) + "/test_motion_files/missing";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/case.xml") << test::motion_case(
+        R"(<objreal ref="1"><begin mov="1" start="0"/><mvrectfile id="1" duration="1">
+           <file name="none.csv"/></mvrectfile></objreal>)");
+    const XmlDoc doc = XmlDoc::load(dir + "/case.xml");
+    MotionOptions opt;
+    MotionSet::read(doc, read_case(doc), opt);
+    ADD_FAILURE() << "a missing file was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be read"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
