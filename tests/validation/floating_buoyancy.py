@@ -13,9 +13,10 @@ mean draft over the last --window seconds with Archimedes's:
   depth d of the spherical cap of volume M / rho0 for a sphere, pi d^2 (3 R - d) / 3;
 - the simulated draft: the mean water level z_s minus the body's lowest point (its centre's z
   from floating/mkMK.csv, minus half the box's height, or minus R), both averaged over the
-  window. z_s is the mean over the lattice columns of fluid more than a body width from the
-  body and 3 dp from the walls of their top particle's z + dp / 2 (each particle carries a
-  layer dp thick);
+  window. z_s is the mean over the lattice columns of fluid more than 2 dp from the body
+  and 3 dp from the walls of their top particle's z + dp / 2 (each particle carries a layer dp
+  thick): the columns on both sides of the body, so that the tank's first sloshing mode, odd
+  about the body, cancels in the mean;
 - the error (simulated - Archimedes) in dp must be within --tol-dp. The SPH free surface is
   known to within dp / 2 (the half layer above the top particle), so dp / 2 is the resolution
   of this comparison; the heave oscillation left in the window (its amplitude is printed) adds
@@ -96,7 +97,7 @@ def water_level(path: Path, dp: float, dim: int, centre, half_width: float, lo, 
     for a in key_axes:
         keep &= (pos[:, a] > lo[a] + 3 * dp) & (pos[:, a] < hi[a] - 3 * dp)
     dist = np.sqrt(sum((pos[:, a] - centre[a]) ** 2 for a in key_axes))
-    keep &= dist > half_width + 2 * half_width
+    keep &= dist > half_width + 2 * dp
     pos = pos[keep]
     if len(pos) == 0:
         raise RunError(f"{path}: no fluid column far enough from the body and the walls")
