@@ -2,6 +2,7 @@
 and the test of whether a finished run can be reused."""
 import json
 import re
+import shutil
 import subprocess
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -113,3 +114,28 @@ def water_lost(run_dir: Path, max_lost: float) -> str:
                        "and close the gap, or allow the loss with --max-lost")
     return what
 
+
+
+def case_time_max(case: Path) -> float:
+    """The case XML's TimeMax parameter."""
+    for p in ET.parse(case).getroot().iter("parameter"):
+        if p.get("key") == "TimeMax":
+            return float(p.get("value"))
+    raise RunError(f"{case}: no <parameter key=\"TimeMax\">")
+
+
+def run_or_reuse(case: Path, run_dir: Path, gencase: str, solver: str, threads: int, tmax: float,
+                 rerun: bool = False, solver_args=()) -> Path:
+    """Runs gencase and the solver (to tmax, with solver_args) on the case XML into run_dir, or
+    reuses the finished run there when it is current (run_is_current); keeps the XML as
+    run_dir/source_Def.xml."""
+    xml_text = Path(case).read_bytes()
+    if not rerun and run_is_current(run_dir, xml_text, tmax, [gencase, solver]):
+        print(f"[{run_dir.name}] reusing the finished run in {run_dir}")
+        return run_dir
+    shutil.rmtree(run_dir, ignore_errors=True)
+    run_dir.parent.mkdir(parents=True, exist_ok=True)
+    cmd = [solver, str(run_dir), "--threads", str(threads), "-q", "--tmax", repr(tmax)]
+    run_steps(([gencase, "-q", str(case), str(run_dir)], cmd + list(solver_args)), run_dir)
+    (run_dir / "source_Def.xml").write_bytes(xml_text)
+    return run_dir

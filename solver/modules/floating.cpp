@@ -386,14 +386,30 @@ class FloatingModule final : public StepModule {
     }
   }
 
+  /// The owned rows of the bodies' particles (found in parallel, in no fixed order: the sums
+  /// over them are exact).
+  std::vector<std::uint32_t> body_rows(const ParticleState& s) const {
+    std::vector<std::uint32_t> rows;
+    const std::int64_t n = static_cast<std::int64_t>(s.owned);
+#pragma omp parallel
+    {
+      std::vector<std::uint32_t> mine;
+#pragma omp for schedule(static) nowait
+      for (std::int64_t r = 0; r < n; ++r)
+        if (body_of_[s.material[static_cast<std::size_t>(r)]] >= 0)
+          mine.push_back(static_cast<std::uint32_t>(r));
+#pragma omp critical(floating_rows)
+      rows.insert(rows.end(), mine.begin(), mine.end());
+    }
+    return rows;
+  }
+
   /// Each body's force and torque about its centre from its particles' accelerations (the
   /// fluid's force per unit mass, gravity excluded), the same bits on any partition.
   void sum_loads(Run& run) {
     const ParticleState& s = run.state;
-    const std::int64_t n = static_cast<std::int64_t>(s.owned);
     const float* ace = run.derivatives.ace.data();
     ExactSum& e = *sums_;
-    const std::size_t slots = e.slots();
     const auto terms = [&](std::int64_t r, int b, double out[6]) {
       const Body& body = bodies_[static_cast<std::size_t>(b)];
       const std::size_t k = static_cast<std::size_t>(r);
@@ -402,37 +418,21 @@ class FloatingModule final : public StepModule {
       const Vec3 t = cross(d, f);
       out[0] = f.x, out[1] = f.y, out[2] = f.z, out[3] = t.x, out[4] = t.y, out[5] = t.z;
     };
+    const std::vector<std::uint32_t> rows = body_rows(s);
+    std::vector<double> values(6 * rows.size());
     std::vector<double>& maxima = e.maxima();
     std::fill(maxima.begin(), maxima.end(), 0.0);
-#pragma omp parallel
-    {
-      std::vector<double> local(slots, 0.0);
-#pragma omp for schedule(static)
-      for (std::int64_t r = 0; r < n; ++r) {
-        const int b = body_of_[s.material[static_cast<std::size_t>(r)]];
-        if (b < 0) continue;
-        double v[6];
-        terms(r, b, v);
-        for (int i = 0; i < 6; ++i) local[6 * b + i] = std::max(local[6 * b + i], std::fabs(v[i]));
-      }
-#pragma omp critical(floating_maxima)
-      for (std::size_t k = 0; k < slots; ++k) maxima[k] = std::max(maxima[k], local[k]);
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const int b = body_of_[s.material[rows[k]]];
+      double* v = values.data() + 6 * k;
+      terms(rows[k], b, v);
+      for (int i = 0; i < 6; ++i) maxima[6 * b + i] = std::max(maxima[6 * b + i], std::fabs(v[i]));
     }
     e.fix_grid(run.peers);
     std::vector<std::int64_t>& sums = e.sums();
-#pragma omp parallel
-    {
-      std::vector<std::int64_t> local(slots, 0);
-#pragma omp for schedule(static)
-      for (std::int64_t r = 0; r < n; ++r) {
-        const int b = body_of_[s.material[static_cast<std::size_t>(r)]];
-        if (b < 0) continue;
-        double v[6];
-        terms(r, b, v);
-        for (int i = 0; i < 6; ++i) local[6 * b + i] += e.quantise(6 * b + i, v[i]);
-      }
-#pragma omp critical(floating_sums)
-      for (std::size_t k = 0; k < slots; ++k) sums[k] += local[k];
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      const int b = body_of_[s.material[rows[k]]];
+      for (int i = 0; i < 6; ++i) sums[6 * b + i] += e.quantise(6 * b + i, values[6 * k + i]);
     }
     const std::vector<double> total = e.finish(run.peers);
     for (std::size_t b = 0; b < bodies_.size(); ++b) {

@@ -31,7 +31,6 @@ Runs with /usr/bin/python3 (Debian's python3-h5py, python3-numpy, python3-matplo
 
 import argparse
 import math
-import shutil
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -40,33 +39,9 @@ import h5py
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts/pylib"))
-from runs import RunError, run_is_current, run_steps  # noqa: E402
+from runs import RunError, case_time_max, run_or_reuse  # noqa: E402
 
 FLOATING, FLUID = 2, 3
-
-
-def time_max(case: Path) -> float:
-    for p in ET.parse(case).getroot().iter("parameter"):
-        if p.get("key") == "TimeMax":
-            return float(p.get("value"))
-    raise RunError(f"{case}: no <parameter key=\"TimeMax\">")
-
-
-def run_case(args, name: str, tmax: float) -> Path:
-    case = Path(args.case)
-    run_dir = Path(args.work) / name
-    xml_text = case.read_bytes()
-    if not args.rerun and run_is_current(run_dir, xml_text, tmax, [args.gencase, args.solver]):
-        print(f"[{name}] reusing the finished run in {run_dir}")
-        return run_dir
-    shutil.rmtree(run_dir, ignore_errors=True)
-    run_dir.parent.mkdir(parents=True, exist_ok=True)
-    solver = [args.solver, str(run_dir), "--threads", str(args.threads), "-q"]
-    if args.tmax is not None:
-        solver += ["--tmax", repr(args.tmax)]
-    run_steps(([args.gencase, "-q", str(case), str(run_dir)], solver), run_dir)
-    (run_dir / "source_Def.xml").write_bytes(xml_text)
-    return run_dir
 
 
 def read_series(path: Path):
@@ -127,8 +102,9 @@ def main():
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     try:
-        tmax = args.tmax if args.tmax is not None else time_max(Path(args.case))
-        run_dir = run_case(args, name, tmax)
+        tmax = args.tmax if args.tmax is not None else case_time_max(Path(args.case))
+        run_dir = run_or_reuse(Path(args.case), Path(args.work) / name, args.gencase, args.solver,
+                               args.threads, tmax, args.rerun)
         series_files = sorted((run_dir / "floating").glob("mk*.csv"))
         if len(series_files) != 1:
             raise RunError(f"{run_dir}/floating holds {len(series_files)} body series, not 1")

@@ -25,7 +25,6 @@ run fails.
 
 import argparse
 import math
-import shutil
 import sys
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -33,7 +32,7 @@ from pathlib import Path
 import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "scripts/pylib"))
-from runs import RunError, run_is_current, run_steps  # noqa: E402
+from runs import RunError, case_time_max, run_or_reuse  # noqa: E402
 
 
 def read_series(path: Path):
@@ -78,17 +77,9 @@ def main():
     run_dir = Path(args.work) / name
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    xml_text = case.read_bytes()
     try:
-        tmax = next(float(q.get("value")) for q in ET.parse(case).getroot().iter("parameter")
-                    if q.get("key") == "TimeMax")
-        if args.rerun or not run_is_current(run_dir, xml_text, tmax, [args.gencase, args.solver]):
-            shutil.rmtree(run_dir, ignore_errors=True)
-            run_dir.parent.mkdir(parents=True, exist_ok=True)
-            run_steps(([args.gencase, "-q", str(case), str(run_dir)],
-                       [args.solver, str(run_dir), "--threads", str(args.threads), "-q",
-                        "--floating-dt", repr(args.row_dt)]), run_dir)
-            (run_dir / "source_Def.xml").write_bytes(xml_text)
+        run_or_reuse(case, run_dir, args.gencase, args.solver, args.threads, case_time_max(case),
+                     args.rerun, ["--floating-dt", repr(args.row_dt)])
         series = {f.stem: read_series(f) for f in sorted((run_dir / "floating").glob("mk*.csv"))}
         if not series:
             raise RunError(f"{run_dir}/floating holds no body series")
