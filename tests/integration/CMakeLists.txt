@@ -119,7 +119,8 @@ set_tests_properties(floating_buoyancy_2d_short PROPERTIES LABELS "integration" 
 # the block on a 10 degree slope below 0.2 dp in 0.6 s (the damper's creep g sin dt M / m_t
 # is 0.08 dp there; without friction it would slide 31 dp); the stack's centres within 0.01 dp
 # of where they settled.
-set(contact_checks "bounce bounce 0.03" "slide slide 0.01" "stick stick 0.2" "stack rest 0.01")
+set(contact_checks "bounce bounce 0.03" "bounce_verlet bounce 0.03" "slide slide 0.01" "stick stick 0.2"
+                   "stack rest 0.01")
 foreach(entry ${contact_checks})
   separate_arguments(fields UNIX_COMMAND "${entry}")
   list(GET fields 0 case)
@@ -140,3 +141,8 @@ add_test(NAME floating_bad_input
                  ${PROJECT_SOURCE_DIR}/tests/validation/cases/contact_bounce2d_Def.xml
                  ${CMAKE_CURRENT_BINARY_DIR}/floating_bad_input)
 set_tests_properties(floating_bad_input PROPERTIES LABELS "integration" TIMEOUT 300)
+add_test(NAME floating_options
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/floating_options.sh $<TARGET_FILE:gencase> $<TARGET_FILE:solver>
+                 ${PROJECT_SOURCE_DIR}/cases/floating_box2d/floating_box2d_Def.xml
+                 ${CMAKE_CURRENT_BINARY_DIR}/floating_options)
+set_tests_properties(floating_options PROPERTIES LABELS "integration" TIMEOUT 300)
