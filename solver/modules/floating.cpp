@@ -233,8 +233,9 @@ class FloatingModule final : public StepModule {
   }
 
   void after_pass(Run& run, int pass) override {
-    sum_loads(run);
-    if (dem_) sum_contacts(run, pass);
+    const std::vector<std::uint32_t> rows = body_rows(run.state);
+    sum_loads(run, rows);
+    if (dem_) sum_contacts(run, pass, rows);
   }
 
   void before_update(Run&, Stage stage, double dt) override {
@@ -386,8 +387,8 @@ class FloatingModule final : public StepModule {
     }
   }
 
-  /// The owned rows of the bodies' particles (found in parallel, in no fixed order: the sums
-  /// over them are exact).
+  /// The owned rows of the bodies' particles, in row order (found in parallel), once per pass
+  /// for the loads and the contacts.
   std::vector<std::uint32_t> body_rows(const ParticleState& s) const {
     std::vector<std::uint32_t> rows;
     const std::int64_t n = static_cast<std::int64_t>(s.owned);
@@ -401,12 +402,13 @@ class FloatingModule final : public StepModule {
 #pragma omp critical(floating_rows)
       rows.insert(rows.end(), mine.begin(), mine.end());
     }
+    std::sort(rows.begin(), rows.end());
     return rows;
   }
 
   /// Each body's force and torque about its centre from its particles' accelerations (the
   /// fluid's force per unit mass, gravity excluded), the same bits on any partition.
-  void sum_loads(Run& run) {
+  void sum_loads(Run& run, const std::vector<std::uint32_t>& rows) {
     const ParticleState& s = run.state;
     const float* ace = run.derivatives.ace.data();
     ExactSum& e = *sums_;
@@ -418,7 +420,6 @@ class FloatingModule final : public StepModule {
       const Vec3 t = cross(d, f);
       out[0] = f.x, out[1] = f.y, out[2] = f.z, out[3] = t.x, out[4] = t.y, out[5] = t.z;
     };
-    const std::vector<std::uint32_t> rows = body_rows(s);
     std::vector<double> values(6 * rows.size());
     std::vector<double>& maxima = e.maxima();
     std::fill(maxima.begin(), maxima.end(), 0.0);
@@ -502,12 +503,27 @@ class FloatingModule final : public StepModule {
     }
   }
 
+  static double body_mass(const Body& b) {
+    return b.dynamics.mass();
+  }
+  static double turn_mass(const Body& b) {
+    return b.contact_mass;
+  }
+  /// The effective mass of body b against partner p (another body, or the walls when p is the
+  /// number of bodies), of the masses `mass` gives: m_b m_p / (m_b + m_p), or m_b.
+  double pair_mass(int b, int p, double (*mass)(const Body&)) const {
+    const double mb = mass(bodies_[static_cast<std::size_t>(b)]);
+    if (p == static_cast<int>(bodies_.size())) return mb;
+    const double mp = mass(bodies_[static_cast<std::size_t>(p)]);
+    return mb * mp / (mb + mp);
+  }
+
   /// Each body's contact force and torque (RigidAlgorithm 2) from its owned particles' overlaps
   /// with the particles of other bodies and of the walls (halo included), summed exactly; on
   /// pass 0 also the contacts' limit on the step (Run::dt_limit).
-  void sum_contacts(Run& run, int pass) {
+  void sum_contacts(Run& run, int pass, const std::vector<std::uint32_t>& rows) {
     const ParticleState& s = run.state;
-    const std::size_t owned = s.owned, all = s.size(), nb = bodies_.size();
+    const std::size_t all = s.size(), nb = bodies_.size();
     const double dp = contacts_->dp();
     const double inf = std::numeric_limits<double>::infinity();
     // The friction's damper stops a slip in about two steps of the last dt (before the first
@@ -516,8 +532,7 @@ class FloatingModule final : public StepModule {
         run.dt_previous > 0 ? run.dt_previous : run.constants.h / run.constants.cs;
     // The bodies' bounding box, grown by dp: what can touch them.
     std::array<double, 6> box{-inf, -inf, -inf, -inf, -inf, -inf};  // max x y z, max -x -y -z
-    for (std::size_t r = 0; r < owned; ++r) {
-      if (body_of_[s.material[r]] < 0) continue;
+    for (const std::size_t r : rows) {
       for (int a = 0; a < 3; ++a) {
         box[a] = std::max(box[a], s.pos[3 * r + a]);
         box[3 + a] = std::max(box[3 + a], -s.pos[3 * r + a]);
@@ -557,9 +572,8 @@ class FloatingModule final : public StepModule {
     const double dp2 = dp * dp, reach2 = 2.25 * dp2;
     const bool planes = s.has(Field::normal);
     const auto fixed_wall = static_cast<std::uint8_t>(ParticleType::kFixed);
-    for (std::size_t r = 0; r < owned; ++r) {
+    for (const std::size_t r : rows) {
       const int b = body_of_[s.material[r]];
-      if (b < 0) continue;
       std::array<std::int64_t, 3> c{};
       if (!cell_of(r, c)) continue;
       // The nearest fixed wall particle with a normal (ties to the smaller id: the same on any
@@ -630,11 +644,7 @@ class FloatingModule final : public StepModule {
     for (std::size_t k = 0; k < touches.size(); ++k) {
       const Touch& t = touches[k];
       const Body& body = bodies_[t.body];
-      const double m_body = body.dynamics.mass();
-      const double m_pair = t.partner == static_cast<int>(nb)
-                                ? m_body
-                                : m_body * bodies_[t.partner].dynamics.mass() /
-                                      (m_body + bodies_[t.partner].dynamics.mass());
+      const double m_pair = pair_mass(t.body, t.partner, body_mass);
       const std::size_t slot = t.body * (nb + 1) + t.partner;
       const Vec3 pa{s.pos[3 * t.a], s.pos[3 * t.a + 1], s.pos[3 * t.a + 2]};
       const Vec3 pb{s.pos[3 * t.b], s.pos[3 * t.b + 1], s.pos[3 * t.b + 2]};
@@ -644,11 +654,7 @@ class FloatingModule final : public StepModule {
           contacts_->pair(static_cast<std::size_t>(contact_of_[s.material[t.a]]),
                           static_cast<std::size_t>(contact_of_[s.material[t.b]]));
       const double m_eff = m_pair / static_cast<double>(count[slot]);
-      const double m_turn = body.contact_mass;
-      const double m_slip = t.partner == static_cast<int>(nb)
-                                ? m_turn
-                                : m_turn * bodies_[t.partner].contact_mass /
-                                      (m_turn + bodies_[t.partner].contact_mass);
+      const double m_slip = pair_mass(t.body, t.partner, turn_mass);
       const double c_t = m_slip / static_cast<double>(count[slot]) / dt_ref;
       ContactForce f;
       if (t.plane) {
@@ -688,10 +694,7 @@ class FloatingModule final : public StepModule {
       for (std::size_t p = 0; p <= nb; ++p) {
         const std::size_t slot = b * (nb + 1) + p;
         if (count[slot] == 0) continue;
-        const double m_body = bodies_[b].dynamics.mass();
-        const double m_pair =
-            p == nb ? m_body
-                    : m_body * bodies_[p].dynamics.mass() / (m_body + bodies_[p].dynamics.mass());
+        const double m_pair = pair_mass(static_cast<int>(b), static_cast<int>(p), body_mass);
         const double n = static_cast<double>(count[slot]);
         if (largest[2 * slot] > 0)
           limit = std::min(limit, M_PI * std::sqrt(m_pair / (n * largest[2 * slot])) / 20);
