@@ -72,6 +72,18 @@ std::vector<std::pair<std::filesystem::path, std::string>> motion_files(const Xm
   return out;
 }
 
+/// The time series files of the floating bodies (<linearvel file=".."> and the like; read_case
+/// has read and checked them), to go with the case as the motion files do.
+std::vector<std::pair<std::filesystem::path, std::string>> floating_files(const CaseDef& c,
+                                                                          const XmlDoc& doc) {
+  std::vector<std::pair<std::filesystem::path, std::string>> out;
+  for (const FloatingDef& f : c.floatings)
+    for (const FloatingSeries* s : {&f.linearvel, &f.angularvel, &f.linearforce, &f.angularforce})
+      if (!s->file.empty())
+        out.emplace_back(std::filesystem::path(doc.path()).parent_path() / s->file, s->file);
+  return out;
+}
+
 GenerateReport generate_case(const std::string& case_path, const std::string& outdir) {
   Timer timer;
   XmlDoc doc = XmlDoc::load(case_path);
@@ -79,7 +91,8 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
   r.case_def = read_case(doc);
   const CaseDef& c = r.case_def;
 
-  const auto motion_inputs = motion_files(doc);
+  auto motion_inputs = motion_files(doc);
+  for (auto& f : floating_files(c, doc)) motion_inputs.push_back(std::move(f));
   NodeGrid grid(c.lattice, case_path);
   r.lattice_nodes = grid.node_count();
   MainlistResult drawn = run_mainlist(doc, c, grid);
@@ -165,7 +178,8 @@ GenerateReport generate_case(const std::string& case_path, const std::string& ou
   write_particle_file((std::filesystem::path(outdir) / "initial.h5").string(), header_for(r, c),
                       particles.arrays, 0);
   r.files.push_back("initial.h5");
-  // The motion files go with the case (the solver reads them from the run directory).
+  // The motion and series files go with the case (the solver reads them from the run
+  // directory).
   for (const auto& [from, name] : motion_inputs) {
     const std::filesystem::path to = std::filesystem::path(outdir) / name;
     make_directory(to.parent_path().string());

@@ -58,12 +58,20 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
   o.vars = parse_vars(vars);
   o.types = parse_types(types);
   check_options(o);
+  std::vector<std::string> wrote;
+  if (!o.bodies_plot.empty()) {
+    plot_bodies(o.rundir, o.bodies_plot);
+    wrote.push_back(o.bodies_plot);
+    if (o.points.empty() && o.swl.empty()) {
+      if (!o.quiet) std::printf("Wrote %s\n", o.bodies_plot.c_str());
+      return sph::kExitOk;
+    }
+  }
 
   const std::vector<PartFile> parts = select_parts(o.rundir, o.first, o.last);
   const MeasureSeries series = measure_parts(parts, o);
   report_outside(series, o);
 
-  std::vector<std::string> wrote;
   if (!o.csv.empty()) {
     write_series_csv(o.csv, series, o);
     wrote.push_back(o.csv + (o.points.empty() ? "" : " (+ " + points_csv_path(o.csv) + ")"));
@@ -143,6 +151,10 @@ int main(int argc, char** argv) {
   app.add_option("--csv", o.csv, "write the time series here (and the points in FILE_points.csv)");
   app.add_option("--vtk", o.vtk_dir, "write the points of each part as VTK here (folder)");
   app.add_option("--plot", o.plot, "plot the series into this PNG (matplotlib)");
+  app.add_option("--bodies-plot", o.bodies_plot,
+                 "plot the floating bodies' series RUNDIR/floating/mkMK.csv (centre displacement, "
+                 "velocity, angles, fluid and contact loads) into this PNG; alone it needs no "
+                 "points");
   app.add_option("--first", first, "first part index to read (default: the first there is)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--last", last, "last part index to read (default: the last there is)")

@@ -94,11 +94,19 @@ TypeMask parse_types(const std::string& text) {
 
 void check_options(const MeasureOptions& o) {
   const SourceLocation cli{"command line", 0, ""};
+  if (!o.bodies_plot.empty()) check_parent_folder(o.bodies_plot, "--bodies-plot");
+  if (!o.bodies_plot.empty() && o.points.empty() && o.swl.empty()) {
+    if (!o.csv.empty() || !o.vtk_dir.empty() || !o.plot.empty())
+      throw InputError(
+          cli, "--csv, --vtk and --plot write what points and lines measure: none given",
+          "give points (--point, --line, --points) or --swl lines, or only --bodies-plot");
+    return;  // only the bodies' plot: nothing is measured
+  }
   if (o.points.empty() && o.swl.empty()) {
     throw InputError(cli, "nothing to measure",
                      "give points (--points FILE, --point x,y,z, --line "
                      "x0,y0,z0:x1,y1,z1:n) and/or free-surface lines (--swl "
-                     "NAME=x0,y0,z0:x1,y1,z1)");
+                     "NAME=x0,y0,z0:x1,y1,z1), or --bodies-plot FILE.png for the floating bodies");
   }
   if (!o.points.empty() && !o.vars.any()) {
     throw InputError(cli, "--vars selects no variable", "e.g. --vars vel,press");

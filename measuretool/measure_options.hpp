@@ -43,6 +43,7 @@ struct MeasureOptions {
   std::string csv;            ///< "" for none
   std::string vtk_dir;        ///< "" for none
   std::string plot;           ///< "" for none
+  std::string bodies_plot;    ///< the floating bodies' series as a PNG; "" for none
   std::string dummy = "nan";  ///< written in the CSV for values with kcorr < kclimit
   int threads = 0;            ///< 0: all cores
   bool quiet = false;

@@ -13,4 +13,8 @@ inline constexpr const char* kPython = "/usr/bin/python3";
 /// interpreter is missing or the script fails (its own message is on stderr).
 void plot_series(const std::string& csv, const std::string& png);
 
+/// Plots the floating bodies' series RUNDIR/floating/mkMK.csv (all of them, by mk) into `png`,
+/// as plot_series does. Throws InputError when the run has none.
+void plot_bodies(const std::string& rundir, const std::string& png);
+
 }  // namespace sph::measure

@@ -2,6 +2,12 @@
 free-surface line. Run by measuretool --plot as /usr/bin/python3 -c SCRIPT CSV PNG (the text
 of this file is built into measuretool); also usable on its own:
 /usr/bin/python3 measuretool/plot_series.py series.csv series.png
+
+Given the solver's floating body series instead (RUNDIR/floating/mkMK.csv, one or more, as
+measuretool --bodies-plot passes them), plots the bodies together: the centre's displacement, velocity, angular
+velocity, angles, fluid force and torque, contact force and torque, one panel each, dropping
+the panels that are zero throughout:
+/usr/bin/python3 measuretool/plot_series.py RUN/floating/mk*.csv bodies.png
 """
 
 import csv
@@ -84,7 +90,63 @@ def main(csv_path, png_path):
     fig.savefig(png_path, dpi=120, format="png")
 
 
+BODY_PANELS = (("centre - start [m]", ("cx", "cy", "cz")), ("velocity [m/s]", ("vx", "vy", "vz")),
+               ("angular velocity [rad/s]", ("wx", "wy", "wz")),
+               ("roll, pitch, yaw [deg]", ("roll", "pitch", "yaw")),
+               ("fluid force [N]", ("fx", "fy", "fz")), ("fluid torque [N m]", ("tx", "ty", "tz")),
+               ("contact force [N]", ("cfx", "cfy", "cfz")),
+               ("contact torque [N m]", ("ctx", "cty", "ctz")))
+
+
+def is_body_series(path):
+    with open(path, newline="") as f:
+        return f.readline().startswith("time;cx;cy;cz;")
+
+
+def bodies(csv_paths, png_path):
+    """The floating bodies' series of csv_paths together in one figure."""
+    series = []
+    for path in csv_paths:
+        with open(path, newline="") as f:
+            rows = [r for r in csv.reader(f, delimiter=";") if r]
+        if len(rows) < 2:
+            sys.exit(f"{path}: no rows to plot")
+        header = rows[0]
+        columns = {name: [number(r[k]) for r in rows[1:]] for k, name in enumerate(header)}
+        missing = [c for _, names in BODY_PANELS for c in names if c not in columns]
+        if missing:
+            sys.exit(f"{path}: not a floating body series (no column {missing[0]})")
+        for c in ("cx", "cy", "cz"):  # displacements: a body moves little against where it is
+            columns[c] = [v - columns[c][0] for v in columns[c]]
+        series.append((path.split("/")[-1].removesuffix(".csv"), columns))
+
+    def varies(values):
+        return any(v != 0 and not math.isnan(v) for v in values)
+
+    panels = [(title, [c for c in names if any(varies(s[c]) for _, s in series)])
+              for title, names in BODY_PANELS]
+    panels = [(title, names) for title, names in panels if names]
+    fig, axes = plt.subplots(len(panels), 1, figsize=(9, 2.2 * len(panels) + 0.6), sharex=True,
+                             squeeze=False)
+    for ax, (title, names) in zip((a[0] for a in axes), panels):
+        for label, s in series:
+            for c in names:
+                ax.plot(s["time"], s[c], lw=1.0, label=f"{label} {c}" if len(series) > 1 else c)
+        ax.set_ylabel(title)
+        ax.legend(fontsize="small", ncol=min(6, len(names) * len(series)))
+        ax.grid(alpha=0.3)
+    axes[-1][0].set_xlabel("time [s]")
+    fig.suptitle(", ".join(label for label, _ in series))
+    fig.tight_layout()
+    fig.savefig(png_path, dpi=120, format="png")
+
+
 if __name__ == "__main__":
-    if len(sys.argv) != 3:
-        sys.exit("usage: plot_series.py SERIES.csv OUT.png")
-    main(sys.argv[1], sys.argv[2])
+    if len(sys.argv) < 3:
+        sys.exit("usage: plot_series.py SERIES.csv OUT.png, or plot_series.py mkMK.csv [...] OUT.png")
+    if is_body_series(sys.argv[1]):
+        bodies(sys.argv[1:-1], sys.argv[-1])
+    elif len(sys.argv) != 3:
+        sys.exit("usage: plot_series.py SERIES.csv OUT.png (one measuretool series)")
+    else:
+        main(sys.argv[1], sys.argv[2])

@@ -4,6 +4,7 @@ add_library(partvtk_core STATIC
   part_series.cpp
   vtp_file.cpp
   pvd_file.cpp
+  bodies.cpp
   convert.cpp
   progress_display.cpp
 )

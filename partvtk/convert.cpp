@@ -100,8 +100,11 @@ struct Job {
   ConvertedPart result;
   ParticleFileHeader header;
   std::string final_path, temporary;
-  bool written = false;        ///< the temporary exists
-  std::exception_ptr failure;  ///< what went wrong, if anything
+  bool written = false;           ///< the temporary exists
+  std::vector<BodyState> bodies;  ///< with --bodies: the bodies at the part's time
+  std::string bodies_final, bodies_temporary;
+  bool bodies_written = false;  ///< the bodies' temporary exists
+  std::exception_ptr failure;   ///< what went wrong, if anything
 };
 
 /// Removes a temporary file we may have written; never a directory someone put in its way.
@@ -111,8 +114,10 @@ void discard_file(const std::string& temporary) noexcept {
 }
 
 void discard(std::vector<Job>& jobs) noexcept {
-  for (Job& j : jobs)
+  for (Job& j : jobs) {
     if (j.written) discard_file(j.temporary);
+    if (j.bodies_written) discard_file(j.bodies_temporary);
+  }
 }
 
 /// Converts one part to its temporary file.
@@ -135,9 +140,15 @@ void convert_part(Job& job, const ConvertOptions& o) {
   const ParticleFileHeader& h = job.header;
   const TaitEos eos{h.rho0, h.b, h.gamma};
   vtkSmartPointer<vtkPolyData> poly = particle_polydata(rows, chosen, eos, o.vars);
+  vtkSmartPointer<vtkPolyData> bodies;
+  if (o.bodies) bodies = bodies_polydata(rows, job.bodies, h.dp, job.result.part.path);
   rows = ParticleArrays{};  // free the rows before compressing
   job.written = true;       // from here on a temporary may exist
   write_polydata(job.temporary, job.final_path, poly, o.compressor);
+  if (o.bodies) {
+    job.bodies_written = true;
+    write_polydata(job.bodies_temporary, job.bodies_final, bodies, o.compressor);
+  }
   job.result.particles = h.total();
   job.result.written = chosen.size();
 }
@@ -151,6 +162,8 @@ ConvertReport convert_run(const ConvertOptions& o, const ProgressFn& progress) {
     throw InputError(selection_where(o.selection), "selects no particle type",
                      "name at least one of fluid, bound, fixed, moving, floating");
   std::vector<Job> jobs(parts.size());
+  std::map<int, BodySeries> body_series;
+  if (o.bodies) body_series = read_body_series(o.rundir);
   const fs::path outdir = o.outdir.empty() ? fs::path(o.rundir) / "vtk" : fs::path(o.outdir);
   std::uint64_t typed = 0, max_rows = 0;
   for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -167,6 +180,13 @@ ConvertReport convert_run(const ConvertOptions& o, const ProgressFn& progress) {
     max_rows = std::max(max_rows, j.header.total());
     j.final_path = (outdir / (parts[k].stem + ".vtp")).string();
     j.temporary = temporary_path_for(j.final_path);
+    if (o.bodies) {
+      j.bodies = bodies_at(body_series, j.header.time, parts[k].stem + ".h5");
+      std::string stem = parts[k].stem;
+      stem.replace(0, 4, "bodies");  // part_NNNN -> bodies_NNNN
+      j.bodies_final = (outdir / (stem + ".vtp")).string();
+      j.bodies_temporary = temporary_path_for(j.bodies_final);
+    }
   }
   if (typed == 0) {
     std::string held;
@@ -263,13 +283,18 @@ ConvertReport convert_run(const ConvertOptions& o, const ProgressFn& progress) {
   }
 
   // ---- every file complete: rename them onto their final names, then the collection
-  std::vector<PvdEntry> entries;
+  std::vector<PvdEntry> entries, body_entries;
   try {
     for (Job& j : jobs) {
       commit_temporary(j.temporary, j.final_path);
       j.written = false;
       entries.push_back({fs::path(j.final_path).filename().string(), j.result.time});
       report.parts.push_back(j.result);
+      if (o.bodies) {
+        commit_temporary(j.bodies_temporary, j.bodies_final);
+        j.bodies_written = false;
+        body_entries.push_back({fs::path(j.bodies_final).filename().string(), j.result.time});
+      }
     }
     if (o.excluded) {
       commit_temporary(excluded_temporary, excluded_final);
@@ -281,6 +306,10 @@ ConvertReport convert_run(const ConvertOptions& o, const ProgressFn& progress) {
     throw;
   }
   write_file_atomically((outdir / "parts.pvd").string(), pvd_text(entries));
+  if (o.bodies) {
+    write_file_atomically((outdir / "bodies.pvd").string(), pvd_text(body_entries));
+    report.bodies = body_series.size();
+  }
   return report;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 // partvtk's work: the selected parts of a run directory to DIR/part_NNNN.vtp, DIR/parts.pvd
-// and (on request) DIR/excluded.vtp. Every input check runs before the first file is written;
-// the .vtp files are written under temporary names and renamed only when every one of them is
-// complete, so a failure or an interruption leaves no file under a final name.
+// and (on request) DIR/excluded.vtp and the floating bodies' DIR/bodies_NNNN.vtp, DIR/bodies.pvd.
+// Every input check runs before the first file is written; the .vtp files are written under
+// temporary names and renamed only when every one of them is complete, so a failure or an
+// interruption leaves no file under a final name.
 
 #include <atomic>
 #include <cstdint>
@@ -11,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "partvtk/bodies.hpp"
 #include "partvtk/part_series.hpp"
 #include "partvtk/selection.hpp"
 #include "partvtk/vtp_file.hpp"
@@ -24,6 +26,7 @@ struct ConvertOptions {
   VarSet vars;
   std::optional<int> first, last;  ///< part indices, inclusive
   bool excluded = false;           ///< also write excluded.vtp from parts/excluded.h5
+  bool bodies = false;             ///< also write each part's floating bodies as boxes (bodies.hpp)
   Compressor compressor = Compressor::kZlib;
   int threads = 0;  ///< OpenMP threads; 0: all cores (fewer when memory is short)
   /// When set and it becomes true, the parts not yet started are skipped, the temporaries
@@ -47,6 +50,7 @@ struct ConvertReport {
   bool excluded_file_found =
       false;  ///< parts/excluded.h5 existed (the solver writes it at the first exclusion)
   std::uint64_t excluded_points = 0;
+  std::size_t bodies = 0;  ///< floating bodies per bodies_NNNN.vtp (0: --bodies not asked)
   int threads = 1;
   bool interrupted = false;
 };

@@ -73,6 +73,10 @@ int main(int argc, char** argv) {
   app.add_flag("--excluded", o.excluded,
                "also write DIR/excluded.vtp from parts/excluded.h5 (reason, reason_name, time, "
                "step as point arrays)");
+  app.add_flag("--bodies", o.bodies,
+               "also write each floating body as the oriented box that holds its particles: "
+               "DIR/bodies_NNNN.vtp per part and the series DIR/bodies.pvd (cell array mk, point "
+               "array vel: the body's velocity at the corner), from RUNDIR/floating/mkMK.csv");
   app.add_option("--compress", compress, "compressor: zlib (default) or lz4 (faster, larger)");
   app.add_option("--threads", o.threads, "OpenMP threads; 0 = all cores (default)")
       ->check(whole_number("a thread count"));
@@ -123,6 +127,9 @@ int main(int argc, char** argv) {
           parts.size(), parts.size() == 1 ? "" : "s", parts.front().part.stem.c_str(),
           parts.back().part.stem.c_str(), static_cast<unsigned long long>(r.points),
           r.outdir.c_str(), seconds, r.threads, r.threads == 1 ? "" : "s");
+      if (r.bodies > 0)
+        std::printf("partvtk: bodies_NNNN.vtp and bodies.pvd: %zu floating bod%s per part\n",
+                    r.bodies, r.bodies == 1 ? "y" : "ies");
       if (r.excluded_written)
         std::printf("partvtk: excluded.vtp: %llu excluded particle%s%s\n",
                     static_cast<unsigned long long>(r.excluded_points),

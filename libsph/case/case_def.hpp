@@ -75,6 +75,22 @@ struct MotionObject {
   int line = 0;
 };
 
+/// A floating body's imposed velocity or external load over time (<linearvel>, <angularvel>,
+/// <linearforce>, <angularforce>): rows of a time and up to three components. A constant is one
+/// row. Between rows each component is linear where both rows give it (otherwise absent); before
+/// the first row and after the last the end row holds; two rows at one time make a jump (the
+/// later one holds from that time). An absent component leaves a velocity free and adds no load.
+struct FloatingSeries {
+  std::vector<double> time;
+  std::vector<std::array<std::optional<double>, 3>> value;
+  std::string file;  ///< the CSV it was read from, as named in the XML ("" when inline)
+
+  bool empty() const { return time.empty(); }
+  std::array<std::optional<double>, 3> at(double t) const;
+  /// at(t) with absent components 0 (a load).
+  Vec3 load_at(double t) const;
+};
+
 /// A <floating mkbound=..> of <floatings> (DualSPHysics 5.x): a rigid body made of the particles
 /// of one boundary mk, moved by the fluid (docs/CASE_XML.md, "Floating bodies"). What the XML
 /// leaves out is computed by gencase from the body's particles and written into the run
@@ -93,8 +109,8 @@ struct FloatingDef {
   Vec3 linearvelini{}, angularvelini{};
   /// Imposed velocities (<linearvel>, <angularvel>): a given component replaces the computed
   /// one; external forces (<linearforce>, <angularforce>) add to the fluid's.
-  std::array<std::optional<double>, 3> linearvel{}, angularvel{};
-  Vec3 linearforce{}, angularforce{};
+  FloatingSeries linearvel, angularvel;
+  FloatingSeries linearforce, angularforce;
   std::string property;  ///< a material of the contact model (Floating_Materials.xml)
 };
 

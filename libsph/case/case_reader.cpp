@@ -1,9 +1,12 @@
 #include "case/case_reader.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include "case/case_schema.hpp"
@@ -279,28 +282,107 @@ std::array<int, 3> read_dof(const XmlDoc& doc, const XmlElement* f, const char* 
   return dof;
 }
 
-/// <linearvel x=".." z=".."/>: the components given are imposed.
-std::array<std::optional<double>, 3> read_imposed(const XmlDoc& doc, const XmlElement* f,
-                                                  const char* name) {
+/// The three components of `e` (x, y, z attributes; "none" or absent: not given).
+std::array<std::optional<double>, 3> read_components(const XmlDoc& doc, const XmlElement* e) {
   std::array<std::optional<double>, 3> v{};
-  const XmlElement* e = optional_child(doc, f, name);
-  if (!e) return v;
-  if (!active_children(e).empty())
-    doc.fail(active_children(e).front(),
-             std::string("time series in <") + name + "> are not supported yet",
-             "give constant components as attributes x, y, z");
-  if (has_attr(e, "file"))
-    doc.fail(e, std::string("<") + name + " file=...> is not supported yet",
-             "give constant components as attributes x, y, z");
-  check_attributes(doc, e, {"x", "y", "z", "comment", "units_comment"});
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i)
-    if (has_attr(e, axes[i])) v[i] = attr_double(doc, e, axes[i]);
+    if (has_attr(e, axes[i]) && attr_string(doc, e, axes[i]) != "none")
+      v[static_cast<std::size_t>(i)] = attr_double(doc, e, axes[i]);
   return v;
 }
 
+/// The rows of a floating series file: time, x, y, z per line (spaces, tabs, commas or
+/// semicolons between them; lines before the first numeric one are headers).
+void read_series_file(const XmlDoc& doc, const XmlElement* e, FloatingSeries& s) {
+  const std::string name = attr_string(doc, e, "file");
+  bool up = false;
+  for (const auto& part : std::filesystem::path(name)) up = up || part == "..";
+  if (std::filesystem::path(name).is_absolute() || up)
+    doc.fail(e, "file=\"" + name + "\" is not a path below the case's folder",
+             "put the file next to the case XML (or in a folder below it) and name it so");
+  const std::filesystem::path path = std::filesystem::path(doc.path()).parent_path() / name;
+  std::ifstream in(path);
+  if (!in)
+    doc.fail(e, "the time series file " + path.string() + " cannot be read",
+             "put it next to the case XML (gencase copies it into the run directory)");
+  s.file = name;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    for (char& ch : line)
+      if (ch == '\t' || ch == ',' || ch == ';' || ch == '\r') ch = ' ';
+    std::istringstream words(line);
+    std::vector<std::string> fields;
+    for (std::string w; words >> w;) fields.push_back(w);
+    if (fields.empty()) continue;
+    std::array<double, 4> v{};
+    bool numeric = fields.size() >= 4;
+    for (std::size_t k = 0; numeric && k < 4; ++k) numeric = parse_double(fields[k], v[k]);
+    const std::string where = path.string() + ":" + std::to_string(number);
+    if (!numeric) {
+      double first = 0;
+      if (s.time.empty() && !parse_double(fields[0], first)) continue;  // a header
+      doc.fail(e, where + " is not a line of four numbers (time, x, y, z)",
+               "give the time and the three components on each line after the header");
+    }
+    if (!s.time.empty() && v[0] < s.time.back())
+      doc.fail(e, where + ": time " + format_double(v[0]) + " is before the line above's",
+               "sort the file by time (two lines at one time make a jump)");
+    s.time.push_back(v[0]);
+    s.value.push_back({v[1], v[2], v[3]});
+  }
+  if (s.time.empty())
+    doc.fail(e, "the time series file " + path.string() + " holds no line of numbers",
+             "give time, x, y, z per line");
+}
+
+/// <NAME x=".." z=".."/> (a constant: the components given), <NAME file="F.csv"/> or rows
+/// <NAME><ROW time=".." x=".." y=".." z=".."/>...</NAME> (DualSPHysics 5.x's forms).
+FloatingSeries read_series(const XmlDoc& doc, const XmlElement* f, const char* name,
+                           const char* row) {
+  FloatingSeries s;
+  const XmlElement* e = optional_child(doc, f, name);
+  if (!e) return s;
+  check_attributes(doc, e, {"x", "y", "z", "file", "comment", "units_comment"});
+  const std::vector<const XmlElement*> rows = active_children(e);
+  const bool constant = has_attr(e, "x") || has_attr(e, "y") || has_attr(e, "z");
+  if (int(!rows.empty()) + int(has_attr(e, "file")) + int(constant) > 1)
+    doc.fail(e, std::string("<") + name + "> mixes forms",
+             std::string("give constant x, y, z attributes, a file=\"..\", or <") + row +
+                 " time=\"..\" x y z/> rows: one of them");
+  if (has_attr(e, "file")) {
+    read_series_file(doc, e, s);
+  } else if (!rows.empty()) {
+    for (const XmlElement* r : rows) {
+      if (std::string(r->Name()) != row)
+        doc.fail(r, "<" + std::string(r->Name()) + "> inside <" + name + "> is not supported",
+                 std::string("give the series as <") + row + " time=\"..\" x y z/> rows");
+      check_attributes(doc, r, {"time", "x", "y", "z", "comment"});
+      const double t = attr_double(doc, r, "time");
+      if (!s.time.empty() && t < s.time.back())
+        doc.fail(r, "time " + format_double(t) + " is before the row above's",
+                 "sort the rows by time (two rows at one time make a jump)");
+      s.time.push_back(t);
+      s.value.push_back(read_components(doc, r));
+    }
+  } else if (constant) {
+    s.time.push_back(0);
+    s.value.push_back(read_components(doc, e));
+  }
+  return s;
+}
+
+/// <NAME x y z/>: a constant vector (absent components 0).
 Vec3 read_constant_vec(const XmlDoc& doc, const XmlElement* f, const char* name) {
-  const auto c = read_imposed(doc, f, name);
+  const XmlElement* e = optional_child(doc, f, name);
+  if (!e) return {};
+  if (!active_children(e).empty())
+    doc.fail(active_children(e).front(), std::string("<") + name + "> takes no children",
+             "give its components as attributes x, y, z");
+  check_attributes(doc, e, {"x", "y", "z", "comment", "units_comment"});
+  const auto c = read_components(doc, e);
   return {c[0].value_or(0), c[1].value_or(0), c[2].value_or(0)};
 }
 
@@ -324,7 +406,7 @@ std::vector<FloatingDef> read_floatings(const XmlDoc& doc, const XmlElement* flo
     if (std::string(e->Name()) != "floating")
       doc.fail(e, "<" + std::string(e->Name()) + "> inside <floatings> is not supported",
                "write one <floating mkbound=\"..\"> per body");
-    check_attributes(doc, e, {"mkbound", "rhopbody", "property", "comment"});
+    check_attributes(doc, e, {"mkbound", "rhopbody", "relativeweight", "property", "comment"});
     for (const XmlElement* child : active_children(e)) {
       static const std::set<std::string> known = {
           "massbody",       "masspart",    "center",       "inertia",       "inertiafull",
@@ -354,12 +436,25 @@ std::vector<FloatingDef> read_floatings(const XmlDoc& doc, const XmlElement* flo
         doc.fail(e, "rhopbody " + format_double(*f.rhopbody) + " must be positive",
                  "give the body's density in kg/m^3");
     }
+    if (has_attr(e, "relativeweight")) {
+      const double w = attr_double(doc, e, "relativeweight");
+      if (f.rhopbody)
+        doc.fail(e,
+                 "floating mkbound=" + std::to_string(f.mkbound) +
+                     " has both rhopbody and relativeweight",
+                 "keep one: relativeweight is the body's density over rhop0");
+      if (!(w > 0) || !std::isfinite(w))
+        doc.fail(e, "relativeweight " + format_double(w) + " must be positive",
+                 "give the body's density as a fraction of rhop0 (0.5 floats half submerged)");
+      f.rhopbody = w * c.constants.rhop0;
+    }
     if (has_attr(e, "property")) f.property = attr_string(doc, e, "property");
     f.massbody = read_positive_value(doc, e, "massbody");
     f.masspart = read_positive_value(doc, e, "masspart");
     if (!f.rhopbody && !f.massbody && !f.masspart)
       doc.fail(e, "floating mkbound=" + std::to_string(f.mkbound) + " has no mass",
-               "give rhopbody=\"..\" (kg/m^3) or <massbody value=\"..\"/> (kg)");
+               "give rhopbody=\"..\" (kg/m^3), relativeweight=\"..\" (density over rhop0) or "
+               "<massbody value=\"..\"/> (kg)");
     if (const XmlElement* ce = optional_child(doc, e, "center")) {
       check_attributes(doc, ce, {"x", "y", "z", "comment", "units_comment"});
       f.center = attr_vec3(doc, ce);
@@ -369,10 +464,10 @@ std::vector<FloatingDef> read_floatings(const XmlDoc& doc, const XmlElement* flo
     f.rotation_dof = read_dof(doc, e, "rotationDOF");
     f.linearvelini = read_constant_vec(doc, e, "linearvelini");
     f.angularvelini = read_constant_vec(doc, e, "angularvelini");
-    f.linearvel = read_imposed(doc, e, "linearvel");
-    f.angularvel = read_imposed(doc, e, "angularvel");
-    f.linearforce = read_constant_vec(doc, e, "linearforce");
-    f.angularforce = read_constant_vec(doc, e, "angularforce");
+    f.linearvel = read_series(doc, e, "linearvel", "vel");
+    f.angularvel = read_series(doc, e, "angularvel", "vel");
+    f.linearforce = read_series(doc, e, "linearforce", "force");
+    f.angularforce = read_series(doc, e, "angularforce", "force");
     out.push_back(f);
   }
   return out;
@@ -524,6 +619,25 @@ const ContactMaterial* CaseDef::contact_material_of(int mkbound) const {
   for (const ContactMaterial& m : contact_materials)
     if (!name.empty() && m.name == name) return &m;
   return nullptr;
+}
+
+std::array<std::optional<double>, 3> FloatingSeries::at(double t) const {
+  if (time.empty()) return {};
+  // The last row at or before t (the later of a jump's two); before the first row, the first.
+  const auto after = std::upper_bound(time.begin(), time.end(), t);
+  if (after == time.begin()) return value.front();
+  const std::size_t k = static_cast<std::size_t>(after - time.begin()) - 1;
+  if (k + 1 == time.size() || time[k] == t) return value[k];
+  const double w = (t - time[k]) / (time[k + 1] - time[k]);
+  std::array<std::optional<double>, 3> v{};
+  for (std::size_t i = 0; i < 3; ++i)
+    if (value[k][i] && value[k + 1][i]) v[i] = *value[k][i] + w * (*value[k + 1][i] - *value[k][i]);
+  return v;
+}
+
+Vec3 FloatingSeries::load_at(double t) const {
+  const auto v = at(t);
+  return {v[0].value_or(0), v[1].value_or(0), v[2].value_or(0)};
 }
 
 const FloatingDef* CaseDef::floating_of(int mkbound) const {

@@ -4,6 +4,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace sph {
 
@@ -13,5 +15,13 @@ std::string part_file_name(int index);
 /// The index of a file named exactly as part_file_name() names it, or nothing (part_042.h5,
 /// part_00042.h5, temporaries and other files are not parts).
 std::optional<int> part_index(const std::string& file_name);
+
+/// "floating/mk60.csv": the series the solver writes for the floating body of stored mk `mk`,
+/// relative to the run directory.
+std::string floating_series_name(int mk);
+
+/// The floating bodies' series in RUNDIR/floating (files named as floating_series_name()
+/// names them), as (mk, path) sorted by mk; empty when there are none.
+std::vector<std::pair<int, std::string>> floating_series_files(const std::string& rundir);
 
 }  // namespace sph

@@ -113,70 +113,75 @@ RigidBody::RigidBody(const FloatingDef& def, double mass, const Mat3& inertia, i
   }
 }
 
-Vec3 RigidBody::linear_acceleration(const BodyLoads& fluid) const {
-  Vec3 a = (fluid.force + linearforce_) / mass_ + gravity_;
+Vec3 RigidBody::linear_acceleration(const BodyLoads& fluid, double t) const {
+  Vec3 a = (fluid.force + linearforce_.load_at(t)) / mass_ + gravity_;
+  const auto imposed = linearvel_.at(t);
   for (int i = 0; i < 3; ++i) {
     a[i] *= free_translation_[i];
-    if (linearvel_[i]) a[i] = 0;
+    if (imposed[static_cast<std::size_t>(i)]) a[i] = 0;
   }
   return a;
 }
 
-Vec3 RigidBody::angular_acceleration(const BodyState& s, const BodyLoads& fluid) const {
+Vec3 RigidBody::angular_acceleration(const BodyState& s, const BodyLoads& fluid, double t) const {
   const Mat3 r = rotation_matrix(s.orientation);
   const Vec3 wb = transposed_times(r, s.omega);
-  const Vec3 tb = transposed_times(r, fluid.torque + angularforce_);
+  const Vec3 tb = transposed_times(r, fluid.torque + angularforce_.load_at(t));
   Vec3 alpha = times(r, times(inverse_inertia_, tb - cross(wb, times(inertia_, wb))));
+  const auto imposed = angularvel_.at(t);
   for (int i = 0; i < 3; ++i) {
     alpha[i] *= free_rotation_[i];
-    if (angularvel_[i]) alpha[i] = 0;
+    if (imposed[static_cast<std::size_t>(i)]) alpha[i] = 0;
   }
   return alpha;
 }
 
-void RigidBody::constrain(BodyState& s) const {
+void RigidBody::constrain(BodyState& s, double t) const {
+  const auto v = linearvel_.at(t), w = angularvel_.at(t);
   for (int i = 0; i < 3; ++i) {
-    s.velocity[i] = linearvel_[i] ? *linearvel_[i] : s.velocity[i] * free_translation_[i];
-    s.omega[i] = angularvel_[i] ? *angularvel_[i] : s.omega[i] * free_rotation_[i];
+    const auto k = static_cast<std::size_t>(i);
+    s.velocity[i] = v[k] ? *v[k] : s.velocity[i] * free_translation_[i];
+    s.omega[i] = w[k] ? *w[k] : s.omega[i] * free_rotation_[i];
   }
 }
 
-BodyState RigidBody::initial(const Vec3& center) const {
+BodyState RigidBody::initial(const Vec3& center, double t) const {
   BodyState s;
   s.center = center;
   s.velocity = linearvelini_;
   s.omega = angularvelini_;
-  constrain(s);
+  constrain(s, t);
   s.velocity_prev = s.velocity;
   s.omega_prev = s.omega;
   return s;
 }
 
-BodyState RigidBody::predictor(const BodyState& n, const BodyLoads& loads, double dt) const {
+BodyState RigidBody::predictor(const BodyState& n, const BodyLoads& loads, double dt,
+                               double t) const {
   const double half = 0.5 * dt;
   BodyState s = n;
-  s.velocity = n.velocity + half * linear_acceleration(loads);
-  s.omega = n.omega + half * angular_acceleration(n, loads);
+  s.velocity = n.velocity + half * linear_acceleration(loads, t);
+  s.omega = n.omega + half * angular_acceleration(n, loads, t);
   s.center = n.center + half * n.velocity;
   s.orientation = normalised(multiply(rotation_of(half * n.omega), n.orientation));
-  constrain(s);
+  constrain(s, t + half);
   return s;
 }
 
 BodyState RigidBody::corrector(const BodyState& n, const BodyState& half, const BodyLoads& loads,
-                               double dt) const {
+                               double dt, double t) const {
   BodyState s = n;
-  s.velocity = n.velocity + dt * linear_acceleration(loads);
-  s.omega = n.omega + dt * angular_acceleration(half, loads);
-  constrain(s);
+  s.velocity = n.velocity + dt * linear_acceleration(loads, t + 0.5 * dt);
+  s.omega = n.omega + dt * angular_acceleration(half, loads, t + 0.5 * dt);
+  constrain(s, t + dt);
   s.center = n.center + 0.5 * dt * (n.velocity + s.velocity);
   s.orientation = normalised(multiply(rotation_of(0.5 * dt * (n.omega + s.omega)), n.orientation));
   return s;
 }
 
-BodyState RigidBody::verlet(const BodyState& n, const BodyLoads& loads, double dt,
-                            bool euler) const {
-  const Vec3 a = linear_acceleration(loads), alpha = angular_acceleration(n, loads);
+BodyState RigidBody::verlet(const BodyState& n, const BodyLoads& loads, double dt, bool euler,
+                            double t) const {
+  const Vec3 a = linear_acceleration(loads, t), alpha = angular_acceleration(n, loads, t);
   const double step = euler ? dt : 2 * dt;
   BodyState s = n;
   s.center = n.center + dt * n.velocity + 0.5 * dt * dt * a;
@@ -184,7 +189,7 @@ BodyState RigidBody::verlet(const BodyState& n, const BodyLoads& loads, double d
       normalised(multiply(rotation_of(dt * n.omega + 0.5 * dt * dt * alpha), n.orientation));
   s.velocity = (euler ? n.velocity : n.velocity_prev) + step * a;
   s.omega = (euler ? n.omega : n.omega_prev) + step * alpha;
-  constrain(s);
+  constrain(s, t + dt);
   s.velocity_prev = n.velocity;
   s.omega_prev = n.omega;
   return s;

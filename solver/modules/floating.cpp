@@ -18,6 +18,7 @@
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/part_names.hpp"
 #include "solver/floating/contact.hpp"
 #include "solver/floating/exact_sum.hpp"
 #include "solver/floating/rigid_body.hpp"
@@ -166,7 +167,7 @@ class FloatingModule final : public StepModule {
         b.state.omega_prev = take(p);
       }
     } else {
-      for (Body& b : bodies_) b.state = b.dynamics.initial(*b.def->center);
+      for (Body& b : bodies_) b.state = b.dynamics.initial(*b.def->center, run.time);
     }
     ft_pause_ = c.parameters.ft_pause;
     if (dem_) {
@@ -242,7 +243,7 @@ class FloatingModule final : public StepModule {
     dt_ = stage == Stage::kPredictor ? 2 * dt : dt;  // the predictor's is dt / 2, exactly
   }
 
-  void after_update(Run& run, Stage stage, double, double) override {
+  void after_update(Run& run, Stage stage, double t0, double) override {
     // FtPause: the bodies are held at rest until then (the fluid's loads still computed).
     if (run.time < ft_pause_) return;
     std::vector<BodyState> next;
@@ -250,14 +251,16 @@ class FloatingModule final : public StepModule {
       switch (stage) {
         case Stage::kPredictor:
           b.start = b.state;
-          next.push_back(b.dynamics.predictor(b.start, b.loads + b.contact, dt_));
+          next.push_back(b.dynamics.predictor(b.start, b.loads + b.contact, dt_, t0));
+          step_start_ = t0;
           break;
         case Stage::kCorrector:
-          next.push_back(b.dynamics.corrector(b.start, b.state, b.loads + b.contact, dt_));
+          next.push_back(
+              b.dynamics.corrector(b.start, b.state, b.loads + b.contact, dt_, step_start_));
           break;
         case Stage::kVerlet: {
           const bool euler = (run.verlet_counter + 1) % run.case_def.parameters.verlet_steps == 0;
-          next.push_back(b.dynamics.verlet(b.state, b.loads + b.contact, dt_, euler));
+          next.push_back(b.dynamics.verlet(b.state, b.loads + b.contact, dt_, euler, t0));
           break;
         }
       }
@@ -341,8 +344,7 @@ class FloatingModule final : public StepModule {
 
  private:
   static std::string csv_path(const std::string& rundir, const Body& b) {
-    return (std::filesystem::path(rundir) / "floating" / ("mk" + std::to_string(b.mk) + ".csv"))
-        .string();
+    return (std::filesystem::path(rundir) / floating_series_name(b.mk)).string();
   }
 
   std::string csv_row(double time, const Body& b) const {
@@ -742,6 +744,7 @@ class FloatingModule final : public StepModule {
   std::array<int, MaterialTable::kMaxMaterials> body_of_{};
   std::optional<ExactSum> sums_;
   double ft_pause_ = 0, dt_ = 0, next_row_ = 0;
+  double step_start_ = 0;  ///< the step's t (the predictor's t0), for the corrector's series
 };
 
 }  // namespace

@@ -143,6 +143,16 @@ add_test(NAME floating_bad_input
 set_tests_properties(floating_bad_input PROPERTIES LABELS "integration" TIMEOUT 300)
 add_test(NAME floating_options
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/floating_options.sh $<TARGET_FILE:gencase> $<TARGET_FILE:solver>
+                 $<TARGET_FILE:partvtk> $<TARGET_FILE:measuretool>
                  ${PROJECT_SOURCE_DIR}/cases/floating_box2d/floating_box2d_Def.xml
                  ${CMAKE_CURRENT_BINARY_DIR}/floating_options)
 set_tests_properties(floating_options PROPERTIES LABELS "integration" TIMEOUT 300)
+
+# A floating body and the water exchange momentum pair by pair: without gravity, in a closed
+# tank, the total stays the body's start momentum to float32 rounding until the waves reach the
+# walls (the script's docstring gives the bound).
+add_test(NAME floating_momentum
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/floating_momentum.py $<TARGET_FILE:gencase>
+                 $<TARGET_FILE:solver> ${CMAKE_CURRENT_SOURCE_DIR}/floating_momentum2d_Def.xml
+                 ${CMAKE_CURRENT_BINARY_DIR}/floating_momentum)
+set_tests_properties(floating_momentum PROPERTIES LABELS "integration" TIMEOUT 300)

@@ -1,6 +1,9 @@
 // Bad case XML: each class gives an InputError naming the file, the line and what to change.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+#include <filesystem>
+#include <fstream>
 
 #include "case/case_reader.hpp"
 #include "support/case_text.hpp"
@@ -72,12 +75,26 @@ TEST(CaseErrors, FloatingBodiesAreRead) {
   EXPECT_EQ((*f.inertia)[4], 2);
   EXPECT_EQ(f.rotation_dof[0], 0);
   EXPECT_EQ(f.rotation_dof[1], 1);
-  EXPECT_FALSE(f.linearvel[0].has_value());
-  EXPECT_EQ(*f.linearvel[2], 0.5);
-  EXPECT_EQ(f.linearforce.x, 2);
+  ASSERT_EQ(f.linearvel.time.size(), 1u);  // a constant: one row
+  EXPECT_FALSE(f.linearvel.at(3)[0].has_value());
+  EXPECT_EQ(*f.linearvel.at(3)[2], 0.5);
+  EXPECT_EQ(f.linearforce.load_at(7).x, 2);
+  EXPECT_TRUE(f.angularvel.empty());
   EXPECT_EQ(*c.floatings[1].massbody, 3);
   EXPECT_EQ(c.floating_of(2), &c.floatings[1]);
   EXPECT_EQ(c.floating_of(0), nullptr);
+}
+
+TEST(CaseErrors, FloatingRelativeWeightIsADensityOverRhop0) {
+  test::CaseText t;
+  t.casedef_extra = "<floatings><floating mkbound=\"1\" relativeweight=\"0.68\"/></floatings>";
+  const CaseDef c = read_case(XmlDoc::parse(t.str(), "good.xml"));
+  ASSERT_EQ(c.floatings.size(), 1u);
+  EXPECT_DOUBLE_EQ(*c.floatings[0].rhopbody, 0.68 * c.constants.rhop0);
+  expect_floating_error("<floating mkbound=\"1\" relativeweight=\"0.5\" rhopbody=\"500\"/>",
+                        "<floating ", "both rhopbody and relativeweight");
+  expect_floating_error("<floating mkbound=\"1\" relativeweight=\"-1\"/>", "<floating ",
+                        "must be positive");
 }
 
 TEST(CaseErrors, FloatingWithoutMass) {
@@ -128,10 +145,78 @@ TEST(CaseErrors, FloatingMaskNotZeroOrOne) {
       "<translationDOF", "is not a mask");
 }
 
-TEST(CaseErrors, FloatingTimeSeriesAreNotSupportedYet) {
+TEST(CaseErrors, FloatingInlineSeriesAreRead) {
+  test::CaseText t;
+  t.casedef_extra =
+      "<floatings><floating mkbound=\"1\" rhopbody=\"5\">\n<linearvel>\n"
+      "<vel time=\"0\" x=\"0\" z=\"1\"/>\n<vel time=\"1\" x=\"2\" y=\"none\" z=\"3\"/>\n"
+      "<vel time=\"1\" x=\"5\"/>\n</linearvel>\n<angularforce><force time=\"0.5\" y=\"4\"/>"
+      "</angularforce>\n</floating></floatings>";
+  const CaseDef c = read_case(XmlDoc::parse(t.str(), "good.xml"));
+  const FloatingSeries& v = c.floatings[0].linearvel;
+  ASSERT_EQ(v.time.size(), 3u);
+  EXPECT_EQ(*v.at(-1)[0], 0);  // before the first row: the first
+  EXPECT_DOUBLE_EQ(*v.at(0.25)[0], 0.5);
+  EXPECT_DOUBLE_EQ(*v.at(0.25)[2], 1.5);
+  EXPECT_FALSE(v.at(0.25)[1].has_value());  // given by neither row: free
+  EXPECT_EQ(*v.at(1)[0], 5);                // the jump's later row
+  EXPECT_FALSE(v.at(2)[2].has_value());     // the last row leaves z free
+  EXPECT_EQ(c.floatings[0].angularforce.load_at(0).y, 4);
+  EXPECT_EQ(c.floatings[0].angularforce.load_at(0).x, 0);
+}
+
+TEST(CaseErrors, FloatingSeriesErrors) {
   expect_floating_error(
-      "<floating mkbound=\"1\" rhopbody=\"5\">\n<linearvel file=\"v.csv\"/>\n</floating>",
-      "<linearvel", "not supported yet");
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<linearvel>\n<vel time=\"1\" x=\"0\"/>\n"
+      "<vel time=\"0.5\" x=\"1\"/>\n</linearvel>\n</floating>",
+      "<vel time=\"0.5\"", "is before the row above's");
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<linearvel x=\"1\">\n<vel time=\"0\" "
+      "x=\"0\"/>\n</linearvel>\n</floating>",
+      "<linearvel", "mixes forms");
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<linearforce>\n<vel time=\"0\" "
+      "x=\"0\"/>\n</linearforce>\n</floating>",
+      "<vel", "inside <linearforce> is not supported");
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<linearvel file=\"missing_v.csv\"/>\n"
+      "</floating>",
+      "<linearvel", "cannot be read");
+  expect_floating_error(
+      "<floating mkbound=\"1\" rhopbody=\"5\">\n<linearvel file=\"../v.csv\"/>\n</floating>",
+      "<linearvel", "is not a path below the case's folder");
+}
+
+TEST(CaseErrors, FloatingSeriesFileIsReadWithItsLineNamed) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("breakwater_series_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::ofstream(dir / "v.csv") << "time;vx;vy;vz\n0;0;0;0\n0.5;1;0;-1\n1;1;0;-1\n";
+  std::ofstream(dir / "bad.csv") << "time;vx;vy;vz\n0;0;0;0\n0.5;1;x;-1\n";
+  test::CaseText t;
+  t.casedef_extra =
+      "<floatings><floating mkbound=\"1\" rhopbody=\"5\"><linearvel file=\"v.csv\"/>"
+      "</floating></floatings>";
+  const std::string good = (dir / "good.xml").string();
+  const CaseDef c = read_case(XmlDoc::parse(t.str(), good));
+  const FloatingSeries& v = c.floatings[0].linearvel;
+  EXPECT_EQ(v.file, "v.csv");
+  ASSERT_EQ(v.time.size(), 3u);
+  EXPECT_DOUBLE_EQ(*v.at(0.25)[0], 0.5);
+  EXPECT_DOUBLE_EQ(*v.at(0.75)[2], -1);
+  t.casedef_extra =
+      "<floatings><floating mkbound=\"1\" rhopbody=\"5\"><linearvel file=\"bad.csv\"/>"
+      "</floating></floatings>";
+  try {
+    read_case(XmlDoc::parse(t.str(), good));
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.csv:3 is not a line of four numbers"),
+              std::string::npos)
+        << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(CaseErrors, FloatingUnknownChild) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "io/part_names.hpp"
 #include "partvtk/part_series.hpp"
 #include "partvtk_fixture.hpp"
 
@@ -39,6 +40,20 @@ TEST(PartIndex, TheSolversNamesOnly) {
 }
 
 using PartSeries = PartvtkTest;
+
+TEST_F(PartSeries, ListsFloatingSeriesByMkAndIgnoresOtherFiles) {
+  EXPECT_TRUE(floating_series_files(rundir()).empty());  // no floating/ at all
+  fs::create_directories(fs::path(rundir()) / "floating");
+  for (const char* name :
+       {"mk60.csv", "mk7.csv", "mk060.csv", "mk61.csv.tmp3", "mkx.csv", "mk.csv", "body.csv"})
+    std::ofstream(fs::path(rundir()) / "floating" / name) << "x";
+  const auto files = floating_series_files(rundir());
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].first, 7);
+  EXPECT_EQ(fs::path(files[0].second).filename(), "mk7.csv");
+  EXPECT_EQ(files[1].first, 60);
+  EXPECT_EQ(floating_series_name(60), "floating/mk60.csv");
+}
 
 TEST_F(PartSeries, ListsPartsByIndexAndIgnoresOtherFiles) {
   for (const char* name : {"part_0010.h5", "part_0002.h5", "part_10000.h5", "excluded.h5",

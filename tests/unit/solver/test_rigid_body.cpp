@@ -22,12 +22,26 @@ Mat3 diagonal(double a, double b, double c) {
   return {a, 0, 0, 0, b, 0, 0, 0, c};
 }
 
-/// Symplectic steps of a body under constant loads.
+/// Symplectic steps of a body under constant fluid loads, from t = 0.
 BodyState run_symplectic(const RigidBody& body, BodyState s, const BodyLoads& loads, double dt,
                          int steps) {
   for (int k = 0; k < steps; ++k) {
-    const BodyState half = body.predictor(s, loads, dt);
-    s = body.corrector(s, half, loads, dt);
+    const double t = k * dt;
+    const BodyState half = body.predictor(s, loads, dt, t);
+    s = body.corrector(s, half, loads, dt, t);
+  }
+  return s;
+}
+
+/// A series of rows (time, x, y, z), NaN for an absent component.
+FloatingSeries series(std::initializer_list<std::array<double, 4>> rows) {
+  FloatingSeries s;
+  for (const auto& r : rows) {
+    s.time.push_back(r[0]);
+    std::array<std::optional<double>, 3> v{};
+    for (std::size_t i = 0; i < 3; ++i)
+      if (!std::isnan(r[i + 1])) v[i] = r[i + 1];
+    s.value.push_back(v);
   }
   return s;
 }
@@ -78,11 +92,12 @@ TEST(RigidBody, MasksAndImposedVelocitiesHold) {
   FloatingDef def;
   def.translation_dof = {1, 1, 0};
   def.rotation_dof = {0, 1, 1};
-  def.linearvel = {std::optional<double>(0.5), std::nullopt, std::nullopt};
+  const double none = std::nan("");
+  def.linearvel = series({{0, 0.5, none, none}});
   const RigidBody body(def, 1.0, diagonal(1, 2, 3), 3, {0, 0, -9.81});
   BodyState s = body.initial({0, 0, 0});
   s.omega = {1, 1, 1};
-  body.constrain(s);
+  body.constrain(s, 0);
   EXPECT_EQ(s.omega.x, 0);
   s = run_symplectic(body, s, {{3, 0, 0}, {1, 0, 0}}, 1e-3, 1000);
   EXPECT_DOUBLE_EQ(s.center.z, 0.0);    // translation z masked: gravity does nothing
@@ -135,9 +150,45 @@ TEST(RigidBody, VerletIsExactOnAConstantAcceleration) {
   const RigidBody body(free_body(), 1.0, diagonal(1, 1, 1), 3, {0, 0, -9.81});
   BodyState s = body.initial({0, 0, 0});
   s.velocity_prev = {0, 0, 9.81e-3};
-  for (int k = 0; k < 100; ++k) s = body.verlet(s, {}, 1e-3, k % 40 == 39);
+  for (int k = 0; k < 100; ++k) s = body.verlet(s, {}, 1e-3, k % 40 == 39, k * 1e-3);
   EXPECT_NEAR(s.center.z, -0.5 * 9.81 * 0.01, 1e-12);
   EXPECT_NEAR(s.velocity.z, -9.81 * 0.1, 1e-12);
+}
+
+/// An imposed velocity ramp vx = t (rows at 0 and 1 s, held after): the Symplectic centre
+/// integrates it by the trapezoid rule, exact for a linear velocity: x = t^2 / 2 to 1 s, then
+/// x = 1/2 + (t - 1). vz is imposed 0 to 1 s; a third row at 1 s with z "none" (a jump) frees
+/// it from then on, and gravity takes it.
+TEST(RigidBody, ImposedVelocitySeriesIsFollowedInTime) {
+  const double none = std::nan("");
+  FloatingDef def;
+  def.linearvel = series({{0, 0, none, 0}, {1, 1, none, 0}, {1, 1, none, none}});
+  const RigidBody body(def, 1.0, diagonal(1, 1, 1), 3, {0, 0, -9.81});
+  BodyState s = run_symplectic(body, body.initial({0, 0, 0}), {}, 1e-3, 1000);
+  EXPECT_NEAR(s.center.x, 0.5, 1e-12);
+  EXPECT_NEAR(s.velocity.x, 1.0, 1e-12);
+  EXPECT_EQ(s.center.z, 0.0);  // imposed 0 to 1 s
+  BodyState later = s;
+  for (int k = 1000; k < 1500; ++k) {
+    const BodyState half = body.predictor(later, {}, 1e-3, k * 1e-3);
+    later = body.corrector(later, half, {}, 1e-3, k * 1e-3);
+  }
+  EXPECT_NEAR(later.center.x, 1.0, 1e-12);           // held at vx = 1
+  EXPECT_NEAR(later.velocity.z, -9.81 * 0.5, 1e-9);  // free from 1 s: falling
+}
+
+/// An external force that jumps from 0 to 2 N at 0.5 s (two rows at one time) on a 1 kg body
+/// without gravity: v = 2 (t - 0.5) after it, exactly, when the jump falls on a step's start.
+TEST(RigidBody, ExternalForceSeriesJumps) {
+  FloatingDef def;
+  def.linearforce = series({{0, 0, 0, 0}, {0.5, 0, 0, 0}, {0.5, 2, 0, 0}});
+  EXPECT_EQ(def.linearforce.load_at(0.25).x, 0);
+  EXPECT_EQ(def.linearforce.load_at(0.5).x, 2);  // the later row of the jump
+  EXPECT_EQ(def.linearforce.load_at(9).x, 2);    // the last row holds
+  const RigidBody body(def, 1.0, diagonal(1, 1, 1), 3, {0, 0, 0});
+  const BodyState s = run_symplectic(body, body.initial({0, 0, 0}), {}, 1.0 / 1024, 1024);
+  EXPECT_NEAR(s.velocity.x, 1.0, 1e-12);
+  EXPECT_NEAR(s.center.x, 0.25, 1e-12);
 }
 
 TEST(ExactSum, SameBitsInAnyOrderAndSplit) {
