@@ -115,3 +115,19 @@ foreach(entry ${floating_cases})
                        LABELS validation RESOURCE_LOCK breakwater_cores
                        ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endforeach()
+
+# A floating box in flap-made waves, Hadzic et al. (2005) (docs/VALIDATION.md, "Floating box in
+# waves"): wave probes, heave, roll and sway at three resolutions (8, 10 and 12 particles across
+# the box; about 5, 12 and 20 minutes here) against the experiment. Limits from the physics, set
+# before the runs: a probe's RMS error under 20 % of its measured crest-to-trough range (the
+# waves' height and phase after 1-3 m of travel), each body motion's under 25 % (the body's
+# response adds the box's own resolution, 4-6 particles high).
+add_test(NAME validation_floating_waves
+         COMMAND ${validation_python} ${CMAKE_CURRENT_SOURCE_DIR}/floating_waves.py
+                 --dp 0.0125 0.01 0.008333333333333333 --wave-rms-frac 0.2 --body-rms-frac 0.25
+                 ${validation_tools}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/floating_waves_work
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/floating_waves)
+set_tests_properties(validation_floating_waves PROPERTIES TIMEOUT 7200
+                     LABELS validation RESOURCE_LOCK breakwater_cores
+                     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
