@@ -77,8 +77,9 @@ constexpr SegmentType kSegmentTypes[] = {
     {"mvrect", SegmentKind::kRect},         {"mvrectace", SegmentKind::kRectAce},
     {"mvrot", SegmentKind::kRot},           {"mvrotace", SegmentKind::kRotAce},
     {"mvrectsinu", SegmentKind::kRectSinu}, {"mvrotsinu", SegmentKind::kRotSinu},
-    {"mvrectfile", SegmentKind::kRectFile}, {"mvrotfile", SegmentKind::kRotFile}};
-constexpr const char* kNotYet[] = {"mvcir", "mvcirace", "mvcirsinu", "mvfile", "mvpredef"};
+    {"mvrectfile", SegmentKind::kRectFile}, {"mvrotfile", SegmentKind::kRotFile},
+    {"mvfile", SegmentKind::kRectFile}};  // mvfile: mvrectfile's DualSPHysics 4 name
+constexpr const char* kNotYet[] = {"mvcir", "mvcirace", "mvcirsinu", "mvpredef"};
 
 /// <file name fields fieldtime ...>: a table of time against `columns` values (their field
 /// indices in `value_fields`, -1 for none: 0), read from the file relative to the case's folder.
@@ -309,7 +310,7 @@ std::unique_ptr<ObjectMotion> read_objreal(const XmlDoc& doc, const XmlElement* 
         if (name == later)
           doc.fail(e, "motion segment <" + name + "> is not supported yet",
                    "use wait, mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, mvrotsinu, "
-                   "mvrectfile, mvrotfile or mvnull");
+                   "mvrectfile (or mvfile), mvrotfile or mvnull");
       }
       if (name == "obj" || name == "objreal") {
         doc.fail(e, "nested motion objects (<" + name + "> inside <objreal>) are not supported yet",
@@ -317,7 +318,7 @@ std::unique_ptr<ObjectMotion> read_objreal(const XmlDoc& doc, const XmlElement* 
       }
       doc.fail(e, "unknown motion segment type <" + name + ">: not supported",
                "the types are wait, mvrect, mvrectace, mvrot, mvrotace, mvrectsinu, mvrotsinu, "
-               "mvrectfile, mvrotfile, mvnull and <begin>");
+               "mvrectfile (or mvfile), mvrotfile, mvnull and <begin>");
     }
     MotionSegment s = read_segment(doc, e, type->kind);
     for (std::size_t i = 0; i < segs.size(); ++i) {

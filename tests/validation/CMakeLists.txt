@@ -131,3 +131,16 @@ add_test(NAME validation_floating_waves
 set_tests_properties(validation_floating_waves PROPERTIES TIMEOUT 7200
                      LABELS validation RESOURCE_LOCK breakwater_cores
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# Free heave decay (docs/VALIDATION.md, "Free heave decay"): the damped period of a box released
+# above its draft, at dp 0.02, 0.01 and 0.00667 (5, 10 and 15 particles high), against linear
+# theory with the finest run's added mass: within 5 % (the period's change from a dp to the
+# next is the resolution's error; 5 % is the added mass moving by about 10 % of M + A33).
+add_test(NAME validation_floating_heave
+         COMMAND ${validation_python} ${CMAKE_CURRENT_SOURCE_DIR}/floating_heave.py
+                 --dp 0.02 0.01 0.006666666666666667 --period-tol 0.05 ${validation_tools}
+                 --work ${CMAKE_CURRENT_BINARY_DIR}/floating_heave_work
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/floating_heave)
+set_tests_properties(validation_floating_heave PROPERTIES TIMEOUT 3600
+                     LABELS validation RESOURCE_LOCK breakwater_cores
+                     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)

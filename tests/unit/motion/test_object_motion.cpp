@@ -303,6 +303,26 @@ TEST(ObjectMotion, RectilinearFromAFileIsInterpolatedFromItsFirstRow) {
   expect_velocity_matches(m, 2.7);
 }
 
+TEST(ObjectMotion, MvfileIsMvrectfile) {
+  // DualSPHysics 4's name, which DesignSPHysics still writes: the same table, the same motion.
+  const std::string table = "time;x;y;z\n0;5;0;1\n1;5.5;0;1\n3;4.5;0;2\n";
+  const MotionSet rect = motion_with_file(
+      "mvrectfile", "p.csv", table,
+      R"(<objreal ref="1"><begin mov="1" start="0"/><mvrectfile id="1" duration="10">
+         <file name="p.csv" fields="4" fieldtime="0" fieldx="1" fieldy="2" fieldz="3"/>
+         </mvrectfile></objreal>)");
+  const MotionSet file =
+      motion_with_file("mvfile", "p.csv", table,
+                       R"(<objreal ref="1"><begin mov="1" start="0"/><mvfile id="1" duration="10">
+         <file name="p.csv" fields="4" fieldtime="0" fieldx="1" fieldy="2" fieldz="3"/>
+         </mvfile></objreal>)");
+  for (const double t : {0.5, 1.5, 2.5, 4.0}) {
+    expect_near(at(file, t, {0, 0, 0}), at(rect, t, {0, 0, 0}));
+    expect_near(file.velocity(1, t, {}), rect.velocity(1, t, {}));
+  }
+  expect_near(at(file, 1.5, {0, 0, 0}), {0.25, 0, 0.25});  // 5.5 - 0.25, 1 + 0.25
+}
+
 TEST(ObjectMotion, RotationFromAFileTurnsAsMvrotDoes) {
   // Angles in degrees against time, relative to the first; the same convention as <mvrot>:
   // axisp1 (0, -1, 0) to axisp2 (0, 1, 0) turns x towards z for a positive angle.
