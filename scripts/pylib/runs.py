@@ -139,3 +139,26 @@ def run_or_reuse(case: Path, run_dir: Path, gencase: str, solver: str, threads: 
     run_steps(([gencase, "-q", str(case), str(run_dir)], cmd + list(solver_args)), run_dir)
     (run_dir / "source_Def.xml").write_bytes(xml_text)
     return run_dir
+
+
+def read_series_csv(path: Path, sep: str):
+    """The columns of a CSV with a header line (the solver's floating/mkMK.csv with ";", its
+    gauges with ","), by the header's names without their units ("swlz [m]" -> "swlz")."""
+    import numpy as np
+    with open(path) as f:
+        header = f.readline().strip().split(sep)
+    data = np.loadtxt(path, delimiter=sep, skiprows=1, ndmin=2)
+    return {name.split(" ")[0]: data[:, i] for i, name in enumerate(header)}
+
+
+def move_body_box(root, case: Path, point_xz, size_xz) -> None:
+    """Sets the x and z of <point> and <size> of the case's one <drawbox comment="the body...">
+    (a floating body the validation scripts move with dp)."""
+    bodies = [b for b in root.iter("drawbox") if b.get("comment", "").startswith("the body")]
+    if len(bodies) != 1:
+        raise RunError(f"{case}: expected one <drawbox comment=\"the body...\">, found {len(bodies)}")
+    point, size = bodies[0].find("point"), bodies[0].find("size")
+    point.set("x", repr(point_xz[0]))
+    point.set("z", repr(point_xz[1]))
+    size.set("x", repr(size_xz[0]))
+    size.set("z", repr(size_xz[1]))

@@ -34,7 +34,7 @@ import numpy as np
 
 SOURCE_DIR = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(SOURCE_DIR / "scripts/pylib"))
-from runs import RunError, case_time_max, run_or_reuse  # noqa: E402
+from runs import RunError, case_time_max, move_body_box, read_series_csv, run_or_reuse  # noqa: E402
 
 CASE = SOURCE_DIR / "tests/validation/cases/floating_heave2d_Def.xml"
 RHO, G = 1000.0, 9.81
@@ -52,15 +52,8 @@ def case_at(dp: float, dest: Path) -> Path:
     parser = ET.XMLParser(target=ET.TreeBuilder(insert_comments=True))
     root = ET.parse(CASE, parser).getroot()
     root.find("casedef/geometry/definition").set("dp", repr(dp))
-    bodies = [b for b in root.iter("drawbox") if b.get("comment", "").startswith("the body")]
-    if len(bodies) != 1:
-        raise RunError(f"{CASE}: expected one <drawbox comment=\"the body...\">, found {len(bodies)}")
     walls = [b for b in root.iter("drawbox") if b.find("layers") is not None]
-    point, size = bodies[0].find("point"), bodies[0].find("size")
-    point.set("x", repr(BOX_X0 + dp / 2 + dp / 2))
-    point.set("z", repr(BOTTOM_START + dp))
-    size.set("x", repr(BOX_W - dp))
-    size.set("z", repr(BOX_H - dp))
+    move_body_box(root, CASE, (BOX_X0 + dp / 2 + dp / 2, BOTTOM_START + dp), (BOX_W - dp, BOX_H - dp))
     for w in walls:  # one dp outside the water's particles
         w.find("point").set("x", repr(-dp))
         w.find("point").set("z", repr(-dp))
@@ -69,13 +62,6 @@ def case_at(dp: float, dest: Path) -> Path:
     path = dest / CASE.name
     path.write_bytes(ET.tostring(root, encoding="unicode").encode())
     return path
-
-
-def read_series(path: Path):
-    with open(path) as f:
-        header = f.readline().strip().split(";")
-    data = np.loadtxt(path, delimiter=";", skiprows=1, ndmin=2)
-    return {name: data[:, i] for i, name in enumerate(header)}
 
 
 def extrema(t, z, z_eq, min_amp):
@@ -134,7 +120,7 @@ def main():
             case = case_at(dp, dest / "case")
             run_dir = run_or_reuse(case, dest / "run", args.gencase, args.solver, args.threads, tmax,
                                    args.rerun, ["--floating-dt", "0.005"])
-            s = read_series(next((run_dir / "floating").glob("mk*.csv")))
+            s = read_series_csv(next((run_dir / "floating").glob("mk*.csv")), ";")
             floating = ET.parse(run_dir / "case.xml").getroot().find(".//floatings/floating")
             mass = float(floating.find("massbody").get("value"))
             d = decay(s["time"], s["cz"], args.rest, args.min_amp)

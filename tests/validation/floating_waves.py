@@ -32,7 +32,7 @@ import numpy as np
 
 SOURCE_DIR = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(SOURCE_DIR / "scripts/pylib"))
-from runs import RunError, case_time_max, run_or_reuse, water_lost  # noqa: E402
+from runs import RunError, case_time_max, move_body_box, read_series_csv, run_or_reuse, water_lost  # noqa: E402
 
 CASE = SOURCE_DIR / "cases/floating_waves2d/floating_waves2d_Def.xml"
 SIGNALS = ("probe1", "probe2", "heave", "roll", "sway")
@@ -67,18 +67,11 @@ def case_at(dp: float, dest: Path) -> Path:
     tree = ET.parse(CASE, parser)
     root = tree.getroot()
     root.find("casedef/geometry/definition").set("dp", repr(dp))
-    bodies = [b for b in root.iter("drawbox") if b.get("comment", "").startswith("the body")]
-    if len(bodies) != 1:
-        raise RunError(f"{CASE}: expected one <drawbox comment=\"the body...\">, found {len(bodies)}")
     for n_dp in (BOX_SIZE[0] / dp, BOX_SIZE[1] / dp):
         if abs(n_dp - round(n_dp)) > 1e-9:
             raise RunError(f"dp {dp:g} does not divide the box ({BOX_SIZE[0]:g} x {BOX_SIZE[1]:g} m): "
                            "its particles could not tile it")
-    point, size = bodies[0].find("point"), bodies[0].find("size")
-    point.set("x", repr(BOX_CORNER[0] + dp))
-    point.set("z", repr(BOX_CORNER[1] + dp))
-    size.set("x", repr(BOX_SIZE[0] - dp))
-    size.set("z", repr(BOX_SIZE[1] - dp))
+    move_body_box(root, CASE, (BOX_CORNER[0] + dp, BOX_CORNER[1] + dp), (BOX_SIZE[0] - dp, BOX_SIZE[1] - dp))
     dest.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(CASE.parent / "flap_angle.dat", dest / "flap_angle.dat")
     path = dest / CASE.name
@@ -86,25 +79,18 @@ def case_at(dp: float, dest: Path) -> Path:
     return path
 
 
-def read_csv(path: Path, sep: str):
-    with open(path) as f:
-        header = f.readline().strip().split(sep)
-    data = np.loadtxt(path, delimiter=sep, skiprows=1, ndmin=2)
-    return {name.split(" ")[0]: data[:, i] for i, name in enumerate(header)}
-
-
 def solver_series(run_dir: Path):
     """Each signal of the run as (time, value), in the experiment's conventions (heave and sway
     as positions: main() takes their displacements)."""
     out = {}
     for probe in ("probe1", "probe2"):
-        g = read_csv(run_dir / "gauges" / f"{probe}.csv", ",")
+        g = read_series_csv(run_dir / "gauges" / f"{probe}.csv", ",")
         ok = np.isfinite(g["swlz"])
         out[probe] = (g["time"][ok], g["swlz"][ok] - g["swlz"][0])
     bodies = sorted((run_dir / "floating").glob("mk*.csv"))
     if len(bodies) != 1:
         raise RunError(f"{run_dir}/floating holds {len(bodies)} body series, not 1")
-    s = read_csv(bodies[0], ";")
+    s = read_series_csv(bodies[0], ";")
     out["heave"] = (s["time"], s["cz"])
     out["sway"] = (s["time"], s["cx"])
     out["roll"] = (s["time"], -s["pitch"])
