@@ -3,6 +3,7 @@ configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/ve
 add_library(sph
   core/error.cpp
   core/memory.cpp
+  core/rotation.cpp
   core/scratch_arena.cpp
   case/xml_doc.cpp
   case/case_schema.cpp

@@ -82,24 +82,6 @@ BodySeries read_one(const fs::path& path, int mk) {
   return s;
 }
 
-/// Rotation matrix of a unit quaternion (row-major): world = R body, the solver's convention.
-std::array<double, 9> rotation(const std::array<double, 4>& q) {
-  const double w = q[0], x = q[1], y = q[2], z = q[3];
-  return {1 - 2 * (y * y + z * z), 2 * (x * y - w * z),     2 * (x * z + w * y),
-          2 * (x * y + w * z),     1 - 2 * (x * x + z * z), 2 * (y * z - w * x),
-          2 * (x * z - w * y),     2 * (y * z + w * x),     1 - 2 * (x * x + y * y)};
-}
-
-Vec3 times(const std::array<double, 9>& m, const Vec3& v) {
-  return {m[0] * v.x + m[1] * v.y + m[2] * v.z, m[3] * v.x + m[4] * v.y + m[5] * v.z,
-          m[6] * v.x + m[7] * v.y + m[8] * v.z};
-}
-
-Vec3 transposed_times(const std::array<double, 9>& m, const Vec3& v) {
-  return {m[0] * v.x + m[3] * v.y + m[6] * v.z, m[1] * v.x + m[4] * v.y + m[7] * v.z,
-          m[2] * v.x + m[5] * v.y + m[8] * v.z};
-}
-
 }  // namespace
 
 std::map<int, BodySeries> read_body_series(const std::string& rundir) {
@@ -150,7 +132,7 @@ vtkSmartPointer<vtkPolyData> bodies_polydata(const ParticleArrays& a,
                                              {2, 6, 7, 3}, {0, 2, 3, 1}, {4, 5, 7, 6}};
   const auto floating = static_cast<std::uint8_t>(ParticleType::kFloating);
   for (const BodyState& b : bodies) {
-    const std::array<double, 9> r = rotation(b.q);
+    const Mat3 r = rotation_matrix(b.q);
     constexpr double inf = std::numeric_limits<double>::infinity();
     Vec3 lo{inf, inf, inf}, hi{-inf, -inf, -inf};
     std::size_t n = 0;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/rotation.hpp"
 #include "core/vec3.hpp"
 #include "io/particle_arrays.hpp"
 
@@ -22,7 +23,7 @@ struct BodyState {
   int mk = 0;
   double time = 0;
   Vec3 centre, vel, omega;
-  std::array<double, 4> q{1, 0, 0, 0};  ///< orientation, unit quaternion (w, x, y, z)
+  Quaternion q;  ///< orientation: body frame to world (core/rotation.hpp)
 };
 
 /// A body's rows in file order, and the file they came from.
