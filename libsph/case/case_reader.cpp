@@ -6,7 +6,6 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
-#include <sstream>
 #include <string>
 
 #include "case/case_schema.hpp"
@@ -311,11 +310,7 @@ void read_series_file(const XmlDoc& doc, const XmlElement* e, FloatingSeries& s)
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
-    for (char& ch : line)
-      if (ch == '\t' || ch == ',' || ch == ';' || ch == '\r') ch = ' ';
-    std::istringstream words(line);
-    std::vector<std::string> fields;
-    for (std::string w; words >> w;) fields.push_back(w);
+    const std::vector<std::string> fields = split_fields(line);
     if (fields.empty()) continue;
     std::array<double, 4> v{};
     bool numeric = fields.size() >= 4;

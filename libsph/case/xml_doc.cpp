@@ -147,6 +147,21 @@ bool parse_double(const std::string& text, double& out) {
   return res.ec == std::errc() && res.ptr == t.data() + t.size() && std::isfinite(out);
 }
 
+std::vector<std::string> split_fields(const std::string& line) {
+  std::vector<std::string> out;
+  std::string token;
+  for (std::size_t k = 0; k <= line.size(); ++k) {
+    const char ch = k < line.size() ? line[k] : ' ';
+    if (ch == ' ' || ch == '\t' || ch == ',' || ch == ';' || ch == '\r') {
+      if (!token.empty()) out.push_back(std::move(token));
+      token.clear();
+    } else {
+      token += ch;
+    }
+  }
+  return out;
+}
+
 bool parse_int(const std::string& text, long long& out) {
   const std::string t = trim(text);
   if (t.empty()) return false;

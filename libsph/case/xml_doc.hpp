@@ -72,6 +72,10 @@ Vec3 attr_vec3(const XmlDoc& doc, const XmlElement* e, bool required = true, Vec
 bool parse_double(const std::string& text, double& out);
 bool parse_int(const std::string& text, long long& out);
 
+/// The fields of one line of a data table (motion files, floating time series): the words
+/// between spaces, tabs, commas, semicolons or carriage returns.
+std::vector<std::string> split_fields(const std::string& line);
+
 /// Formats a double so that it reads back to the same value (shortest round-trip form).
 std::string format_double(double v);
 

@@ -120,20 +120,11 @@ std::shared_ptr<const MotionTable> read_table(const XmlDoc& doc, const XmlElemen
   while (std::getline(in, line)) {
     ++number;
     std::vector<double> v;
-    std::string token;
     bool numeric = true;
-    for (std::size_t k = 0; k <= line.size(); ++k) {
-      const char ch = k < line.size() ? line[k] : ' ';
-      if (ch == ' ' || ch == '\t' || ch == ',' || ch == ';' || ch == '\r') {
-        if (!token.empty()) {
-          double x = 0;
-          if (!parse_double(token, x)) numeric = false;
-          v.push_back(x);
-          token.clear();
-        }
-      } else {
-        token += ch;
-      }
+    for (const std::string& token : split_fields(line)) {
+      double x = 0;
+      if (!parse_double(token, x)) numeric = false;
+      v.push_back(x);
     }
     if (v.empty()) continue;
     const std::string where = path.string() + ":" + std::to_string(number);
