@@ -59,6 +59,7 @@ add_subdirectory(gencase)
 add_subdirectory(solver)
 add_subdirectory(partvtk)
 add_subdirectory(measuretool)
+add_subdirectory(computeforces)
 
 if(BREAKWATER_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 """Plots a measuretool CSV series: one panel per variable (all points in it), one per
-free-surface line. Run by measuretool --plot as /usr/bin/python3 -c SCRIPT CSV PNG (the text
+free-surface line; or a force series (computeforces --plot, or a <force> gauge's
+RUNDIR/gauges/NAME.csv): the force's components in one panel, the moment's in another. Run by measuretool --plot as /usr/bin/python3 -c SCRIPT CSV PNG (the text
 of this file is built into measuretool); also usable on its own:
 /usr/bin/python3 measuretool/plot_series.py series.csv series.png
 
@@ -20,11 +21,12 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+FORCE_COLUMN = re.compile(r"^([fm])([xyz]) \[(.*)\]$")
 POINT_COLUMN = re.compile(r"^p(\d+) (velx|vely|velz|rho|press|mass|kcorr) \[(.*)\]$")
 SWL_COLUMN = re.compile(r"^(.+) ([xyz]) \[m\]$")
 TITLES = {"velx": "velocity x", "vely": "velocity y", "velz": "velocity z",
           "rho": "density", "press": "pressure", "mass": "interpolated mass",
-          "kcorr": "kernel sum"}
+          "kcorr": "kernel sum", "force": "fluid force", "moment": "moment"}
 MAX_LEGEND = 12
 
 
@@ -47,6 +49,12 @@ def main(csv_path, png_path):
     panels = {}  # variable -> (unit, [(label, values)])
     swl = {}  # line name -> {axis: values}
     for name, values in zip(header[1:], columns[1:]):
+        m = FORCE_COLUMN.match(name)  # a force series: computeforces, a <force> gauge
+        if m:
+            var = "force" if m.group(1) == "f" else "moment"
+            unit_series = panels.setdefault(var, (m.group(3), []))
+            unit_series[1].append((f"{m.group(1)}{m.group(2)}", values))
+            continue
         m = POINT_COLUMN.match(name)
         if m:
             unit_series = panels.setdefault(m.group(2), (m.group(3), []))

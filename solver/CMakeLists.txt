@@ -36,6 +36,7 @@ add_library(solver_core STATIC
   parallel/pass_executor.cpp
   # gauges: swl and velocity gauges during the run (libsph/sampling)
   gauges/gauges.cpp
+  gauges/wall_loads.cpp
   # output: parts, parts.xdmf, excluded.h5 (its table: libsph io/excluded_file), checkpoint,
   # run.log, run.json, progress
   output/part_writer.cpp

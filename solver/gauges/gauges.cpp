@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "sampling/point_sampler.hpp"
+#include "solver/gauges/wall_loads.hpp"
 
 namespace sph::solver {
 namespace {
@@ -71,6 +72,43 @@ std::string number(double v) {
   return std::string(buf, r.ptr);
 }
 
+/// The boundary mk of a force gauge's <target mkbound="..">: comma-separated values and
+/// inclusive ranges ("1,3-5"), each 0 to the largest a stored mk can hold.
+std::vector<int> read_mk_list(const XmlDoc& doc, const XmlElement* e, const std::string& text,
+                              int mkfluid_count) {
+  std::vector<int> out;
+  const int top = 65535 - mkfluid_count - 1;
+  const auto value = [&](const std::string& v) {
+    int x = -1;
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size() || x < 0 || x > top)
+      doc.fail(e,
+               "mkbound=\"" + text + "\": '" + v + "' is not a boundary mk (0 to " +
+                   std::to_string(top) + ")",
+               "give mkbound values or ranges such as 1,3-5");
+    return x;
+  };
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string::npos) end = text.size();
+    std::string item = text.substr(at, end - at);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    const std::size_t dash = item.find('-', 1);
+    const int first = value(item.substr(0, dash));
+    const int last = dash == std::string::npos ? first : value(item.substr(dash + 1));
+    if (last < first)
+      doc.fail(e, "mkbound=\"" + text + "\": the range '" + item + "' runs backwards",
+               "write it lowest first");
+    for (int m = first; m <= last; ++m) out.push_back(m);
+    at = end + 1;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 /// One sample point's result as it travels to rank 0.
 struct Sampled {
   std::uint64_t gauge = 0, point = 0;
@@ -80,7 +118,7 @@ struct Sampled {
 }  // namespace
 
 std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp,
-                                  double mass_fluid, double time_out) {
+                                  double mass_fluid, double time_out, int mkfluid_count) {
   std::vector<GaugeDef> out;
   const XmlDoc doc = XmlDoc::load(case_xml);
   const XmlElement* root = doc.root("case");
@@ -97,12 +135,12 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
     if (kind == "default") continue;
     GaugeDef g;
     g.line = e->GetLineNum();
-    if (kind == "maxz" || kind == "force" || kind == "mesh")
+    if (kind == "maxz" || kind == "mesh")
       doc.fail(e, "the gauge type <" + kind + "> is not supported yet",
-               "use swl or velocity gauges");
-    if (kind != "swl" && kind != "velocity")
+               "use swl, velocity or force gauges");
+    if (kind != "swl" && kind != "velocity" && kind != "force")
       doc.fail(e, "<" + kind + "> is not a gauge type",
-               "use <swl> or <velocity> (or <default> for the common timing)");
+               "use <swl>, <velocity> or <force> (or <default> for the common timing)");
     check_attributes(doc, e, {"name"});
     g.name = attr_string(doc, e, "name");
     if (!safe_name(g.name))
@@ -120,6 +158,20 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
           doc.fail(c, std::string("<") + c->Name() + "> is not part of a velocity gauge",
                    "give <point x y z/> and timing elements");
       g.point = attr_vec3(doc, required_child(doc, e, "point"));
+    } else if (kind == "force") {
+      g.kind = GaugeDef::Kind::kForce;
+      for (const XmlElement* c : active_children(e))
+        if (!timing.count(c->Name()) && std::strcmp(c->Name(), "target") != 0 &&
+            std::strcmp(c->Name(), "momentpoint") != 0)
+          doc.fail(c, std::string("<") + c->Name() + "> is not part of a force gauge",
+                   "give <target mkbound=\"..\"/>, optionally <momentpoint x y z/>, and timing "
+                   "elements");
+      const XmlElement* target = required_child(doc, e, "target");
+      check_attributes(doc, target, {"mkbound"});
+      g.mkbound = read_mk_list(doc, target, attr_string(doc, target, "mkbound"), mkfluid_count);
+      for (int m : g.mkbound) g.mk.push_back(static_cast<std::uint16_t>(m + mkfluid_count + 1));
+      if (const XmlElement* c = optional_child(doc, e, "momentpoint"))
+        g.moment_point = attr_vec3(doc, c);
     } else {
       g.kind = GaugeDef::Kind::kSwl;
       for (const XmlElement* c : active_children(e)) {
@@ -161,7 +213,7 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
         doc.fail(e, "the line from point0 to point2 is shorter than its point spacing",
                  "move point2 or make pointdp smaller");
     }
-    if (dim == 2) g.point.y = g.point0.y = g.point2.y = 0;
+    if (dim == 2) g.point.y = g.point0.y = g.point2.y = g.moment_point.y = 0;
     out.push_back(std::move(g));
   }
   return out;
@@ -175,6 +227,8 @@ GaugeSet::GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings,
     g.def = std::move(d);
     if (g.def.kind == GaugeDef::Kind::kVelocity) {
       g.points = {g.def.point};
+    } else if (g.def.kind == GaugeDef::Kind::kForce) {
+      // no points: the sums over the target's particles
     } else {
       g.points = surface_line_points({g.def.point0, g.def.point2, g.def.point_step});
     }
@@ -184,27 +238,57 @@ GaugeSet::GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings,
   }
 }
 
+namespace {
+bool gauge_due(double t, double next_compute, const GaugeTiming& tm) {
+  return t >= next_compute * (1 - 1e-12) && t <= tm.compute_end;
+}
+}  // namespace
+
 bool GaugeSet::due(double t) const {
   for (const Gauge& g : gauges_)
-    if (t >= g.next_compute * (1 - 1e-12) && t <= g.def.timing.compute_end) return true;
+    if (gauge_due(t, g.next_compute, g.def.timing)) return true;
   return false;
 }
 
-std::string GaugeSet::header(const GaugeDef& g) {
+bool GaugeSet::force_due(double t) const {
+  for (const Gauge& g : gauges_)
+    if (g.def.kind == GaugeDef::Kind::kForce && gauge_due(t, g.next_compute, g.def.timing))
+      return true;
+  return false;
+}
+
+std::vector<std::vector<std::uint16_t>> GaugeSet::force_targets() const {
+  std::vector<std::vector<std::uint16_t>> out;
+  for (const Gauge& g : gauges_)
+    if (g.def.kind == GaugeDef::Kind::kForce) out.push_back(g.def.mk);
+  return out;
+}
+
+std::string GaugeSet::header(const GaugeDef& g, int dim) {
   if (g.kind == GaugeDef::Kind::kVelocity) return "time [s],velx [m/s],vely [m/s],velz [m/s]";
+  if (g.kind == GaugeDef::Kind::kForce)
+    return dim == 2 ? "time [s],fx [N/m],fy [N/m],fz [N/m],mx [N],my [N],mz [N]"
+                    : "time [s],fx [N],fy [N],fz [N],mx [N m],my [N m],mz [N m]";
   return "time [s],swlx [m],swly [m],swlz [m]";
 }
 
-void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, const Ranks& ranks) {
+void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> ace,
+                       const MaterialTable& materials, Decomposition& d, const Ranks& ranks) {
   const int rank = ranks.rank();
   // The points of the due gauges that lie in this rank's blocks.
   std::vector<std::uint64_t> gauge_of, point_of;
   std::vector<Vec3> points;
   std::vector<std::size_t> due;
+  std::vector<LoadTarget> targets;
+  std::vector<std::size_t> force_gauges;
   for (std::size_t k = 0; k < gauges_.size(); ++k) {
     const Gauge& g = gauges_[k];
-    if (!(t >= g.next_compute * (1 - 1e-12) && t <= g.def.timing.compute_end)) continue;
+    if (!gauge_due(t, g.next_compute, g.def.timing)) continue;
     due.push_back(k);
+    if (g.def.kind == GaugeDef::Kind::kForce) {
+      targets.push_back({g.def.mk, g.def.moment_point});
+      force_gauges.push_back(k);
+    }
     for (std::size_t p = 0; p < g.points.size(); ++p) {
       const Vec3& x = g.points[p];
       if (d.owner(d.block_of(x.x, x.y, x.z)) != rank) continue;
@@ -236,6 +320,8 @@ void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, const
     }
   }
   const std::vector<Sampled> all = ranks.gather_to_root(std::span<const Sampled>(mine));
+  std::vector<WallLoad> loads;
+  if (!targets.empty()) loads = sum_wall_loads(s, ace, materials, targets, ranks);
   for (std::size_t k : due) {
     Gauge& g = gauges_[k];
     while (g.next_compute <= t * (1 + 1e-12)) {
@@ -267,7 +353,13 @@ void GaugeSet::compute(double t, const ParticleState& s, Decomposition& d, const
       g.next_output += tm.output_dt;
     }
     std::string row = number(t);
-    if (g.def.kind == GaugeDef::Kind::kVelocity) {
+    if (g.def.kind == GaugeDef::Kind::kForce) {
+      const std::size_t at =
+          std::find(force_gauges.begin(), force_gauges.end(), k) - force_gauges.begin();
+      const WallLoad& w = loads[at];
+      for (double v : {w.force.x, w.force.y, w.force.z, w.moment.x, w.moment.y, w.moment.z})
+        row += "," + number(v);
+    } else if (g.def.kind == GaugeDef::Kind::kVelocity) {
       for (int c = 0; c < 3; ++c) row += "," + number(samples[0].vel[c]);
     } else {
       std::vector<double> mass(samples.size());
@@ -289,7 +381,7 @@ void GaugeSet::write(const std::string& rundir) const {
   if (ec) throw IoError(dir.string(), "cannot create the directory: " + ec.message());
   for (const Gauge& g : gauges_) {
     if (!g.def.timing.output) continue;
-    std::string text = header(g.def) + "\n";
+    std::string text = header(g.def, settings_.dim) + "\n";
     for (const std::string& r : g.rows) text += r + "\n";
     write_file_atomically((dir / (g.def.name + ".csv")).string(), text);
   }

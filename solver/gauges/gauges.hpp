@@ -1,8 +1,9 @@
 #pragma once
 // Run-time gauges (the <special><gauges> section of the case, DualSPHysics's format): swl
 // (the free surface along a line: a water level or a front) and velocity (at a point),
-// computed during the run with the interpolation of measuretool (libsph/sampling) and written
-// to RUNDIR/gauges/NAME.csv.
+// computed during the run with the interpolation of measuretool (libsph/sampling), and force
+// (the fluid's force and moment on boundary mk, solver/gauges/wall_loads.hpp, the numbers
+// computeforces gives on the parts), written to RUNDIR/gauges/NAME.csv.
 //
 // Timing, per gauge (each element may override <default>): computedt (default TimeOut),
 // computetime start/end, output (default true here; DualSPHysics's default is false),
@@ -15,7 +16,9 @@
 // rank 0, which writes the files. The sums run in particle-id order (libsph/sampling), so the
 // results are the same for any number of ranks.
 
+#include <cstdint>
 #include <limits>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,7 @@
 #include "sampling/sample_types.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/ranks.hpp"
+#include "solver/physics/materials.hpp"
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
@@ -37,22 +41,26 @@ struct GaugeTiming {
 };
 
 struct GaugeDef {
-  enum class Kind { kSwl, kVelocity } kind = Kind::kVelocity;
+  enum class Kind { kSwl, kVelocity, kForce } kind = Kind::kVelocity;
   std::string name;
   GaugeTiming timing;
-  Vec3 point;             ///< velocity
-  Vec3 point0, point2;    ///< swl: walked from point0 to point2
-  double point_step = 0;  ///< swl: spacing of the sample points [m]
-  double mass_limit = 0;  ///< swl: [kg]
-  int line = 0;           ///< in case.xml
+  Vec3 point;                     ///< velocity
+  Vec3 point0, point2;            ///< swl: walked from point0 to point2
+  double point_step = 0;          ///< swl: spacing of the sample points [m]
+  double mass_limit = 0;          ///< swl: [kg]
+  std::vector<int> mkbound;       ///< force: the boundary mk of <target mkbound>, as given
+  std::vector<std::uint16_t> mk;  ///< force: the same as stored mk, sorted
+  Vec3 moment_point;              ///< force: <momentpoint>, default the origin
+  int line = 0;                   ///< in case.xml
 };
 
 /// Reads the gauges of case.xml (none when the section is absent). InputError (file, line,
-/// element) for an unknown gauge type (maxz, force and mesh are "not supported yet"), a
-/// duplicate or unsafe name, a non-positive dt, pointdp or masslimit, a line shorter than its
-/// step.
+/// element) for an unknown gauge type (maxz and mesh are "not supported yet"), a duplicate or
+/// unsafe name, a non-positive dt, pointdp or masslimit, a line shorter than its step, a force
+/// gauge without a target or with a bad mk list. `mkfluid_count`: <mkconfig fluidcount> (a
+/// boundary's stored mk is mkbound + mkfluid_count + 1).
 std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp,
-                                  double mass_fluid, double time_out);
+                                  double mass_fluid, double time_out, int mkfluid_count);
 
 class GaugeSet {
  public:
@@ -63,9 +71,16 @@ class GaugeSet {
 
   /// Whether some gauge is due at time t (the same answer on every rank).
   bool due(double t) const;
+  /// Whether some force gauge is due at t: its targets' materials must then be accelerated in
+  /// the pass before compute().
+  bool force_due(double t) const;
+  /// The force gauges' targets, as stored mk (for their materials), each gauge's sorted.
+  std::vector<std::vector<std::uint16_t>> force_targets() const;
   /// Collective: computes the gauges due at t from the rows of `s` (owned and halo), each rank
-  /// the points of its blocks, and keeps the results on rank 0.
-  void compute(double t, const ParticleState& s, Decomposition& d, const Ranks& ranks);
+  /// the points of its blocks, and the force gauges from the owned rows' accelerations `ace`
+  /// (masses from `materials`); keeps the results on rank 0.
+  void compute(double t, const ParticleState& s, std::span<const float> ace,
+               const MaterialTable& materials, Decomposition& d, const Ranks& ranks);
   /// Rank 0: rewrites RUNDIR/gauges/NAME.csv with every row so far (atomically).
   void write(const std::string& rundir) const;
   /// On restart from a checkpoint whose last step started at t_previous: takes back the rows
@@ -73,8 +88,8 @@ class GaugeSet {
   /// redone) and sets the next compute and output times as the uninterrupted run had them.
   void resume(const std::string& rundir, double t_previous);
 
-  /// The CSV header of a gauge.
-  static std::string header(const GaugeDef& g);
+  /// The CSV header of a gauge (`dim` 2: forces per metre of width).
+  static std::string header(const GaugeDef& g, int dim = 3);
 
  private:
   struct Gauge {

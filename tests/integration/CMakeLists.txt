@@ -70,6 +70,25 @@ add_test(NAME solver_gauges_vs_measuretool
                  $<TARGET_FILE:measuretool> ${PROJECT_SOURCE_DIR}/tests/mpi_solver/cases/dambreak2d_mpi_Def.xml
                  ${CMAKE_CURRENT_BINARY_DIR}/gauges_vs_measuretool)
 set_tests_properties(solver_gauges_vs_measuretool PROPERTIES LABELS "integration" TIMEOUT 300)
+# The solver's force gauges give computeforces's numbers on the same parts (DBC, mDBC with the
+# no-penetration condition, a moving paddle, a floating body, shifting), computeforces refuses
+# laminar + SPS, and the still tank's walls hold the hydrostatic loads.
+set(force_cases ${PROJECT_SOURCE_DIR}/tests/mpi_solver/cases)
+add_test(NAME solver_force_gauges_vs_computeforces
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/force_gauges.py $<TARGET_FILE:gencase>
+                 $<TARGET_FILE:solver> $<TARGET_FILE:computeforces> ${CMAKE_CURRENT_BINARY_DIR}/force_gauges
+                 ${CMAKE_CURRENT_SOURCE_DIR}/force_tank2d_Def.xml ${force_cases}/dambreak2d_nopen_mpi_Def.xml
+                 ${force_cases}/waveflume_mpi_Def.xml ${force_cases}/floating2d_mpi_Def.xml
+                 ${force_cases}/dambreak2d_shift_mpi_Def.xml ${force_cases}/dambreak2d_sps_mpi_Def.xml)
+add_test(NAME computeforces_cli_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/computeforces_bad_input.sh $<TARGET_FILE:gencase>
+                 $<TARGET_FILE:solver> $<TARGET_FILE:computeforces>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/force_tank2d_Def.xml ${CMAKE_CURRENT_BINARY_DIR}/computeforces_bad_input)
+add_test(NAME computeforces_cli_help COMMAND $<TARGET_FILE:computeforces> --help)
+set_tests_properties(computeforces_cli_help PROPERTIES LABELS "integration;computeforces"
+                     PASS_REGULAR_EXPRESSION "RUNDIR.*--mkbound.*--point")
+set_tests_properties(solver_force_gauges_vs_computeforces computeforces_cli_bad_input PROPERTIES
+                     LABELS "integration;computeforces" TIMEOUT 300)
 # The wave flume end to end at its coarse resolution (4 particles per wave height): the paddle's
 # period must arrive at the gauge 1 m away (within 2 %: the period is set by the paddle; 100
 # gauge samples per period), the height within 10 % (with the case's mDBC the waves arrive within

@@ -59,6 +59,10 @@
                 <velocity name="vel_x0.5">
                     <point x="0.5" y="0" z="0.1" />
                 </velocity>
+                <force name="force_walls">
+                    <target mkbound="0" />
+                    <momentpoint x="1.6" y="0" z="0" />
+                </force>
             </gauges>
         </special>
         <parameters>

@@ -73,6 +73,13 @@
                 <velocity name="vel_x0.5">
                     <point x="0.5" y="0" z="0.1" />
                 </velocity>
+                <force name="force_body">
+                    <target mkbound="1" />
+                </force>
+                <force name="force_tank">
+                    <target mkbound="0" />
+                    <momentpoint x="0" y="0" z="0" />
+                </force>
             </gauges>
         </special>
         <parameters>

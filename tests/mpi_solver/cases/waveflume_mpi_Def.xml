@@ -101,6 +101,14 @@
                     <point2 x="3" y="0" z="0.55" />
                     <pointdp coefdp="0.25" />
                 </swl>
+                <force name="force_paddle">
+                    <target mkbound="10" />
+                    <momentpoint x="0" y="0" z="0" />
+                </force>
+                <force name="force_tank">
+                    <target mkbound="0" />
+                    <momentpoint x="4" y="0" z="0" />
+                </force>
             </gauges>
         </special>
         <parameters>

@@ -12,3 +12,4 @@ breakwater_add_test(test_particle_fields SOURCES test_particle_fields.cpp LIBS s
 breakwater_add_test(test_interaction_reference SOURCES test_interaction_reference.cpp LIBS solver_core LABELS solver)
 breakwater_add_test(test_materials SOURCES test_materials.cpp LIBS solver_core LABELS solver)
 breakwater_add_test(test_rigid_body SOURCES test_rigid_body.cpp LIBS solver_core LABELS solver)
+breakwater_add_test(test_wall_loads SOURCES test_wall_loads.cpp LIBS solver_core LABELS solver)

@@ -1,0 +1,214 @@
+#include "computeforces/force_run.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <charconv>
+#include <filesystem>
+
+#include "case/case_reader.hpp"
+#include "core/error.hpp"
+#include "io/particle_file.hpp"
+#include "measuretool/part_list.hpp"
+#include "solver/gauges/gauges.hpp"
+#include "solver/parallel/pass_executor.hpp"
+#include "solver/physics/interactor.hpp"
+#include "solver/physics/mdbc.hpp"
+
+namespace sph::forces {
+namespace {
+
+using solver::MaterialTable;
+using solver::ParticleState;
+
+constexpr auto kFixed = static_cast<std::uint8_t>(ParticleType::kFixed);
+constexpr auto kFloating = static_cast<std::uint8_t>(ParticleType::kFloating);
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "nan";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+std::vector<int> parse_mkbound(const std::string& text, int mkfluid_count) {
+  const int top = 65535 - mkfluid_count - 1;
+  const SourceLocation where{"--mkbound '" + text + "'", 0, ""};
+  const auto value = [&](const std::string& v) {
+    int x = -1;
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size() || x < 0 || x > top)
+      throw InputError(where, "'" + v + "' is not a boundary mk (0 to " + std::to_string(top) + ")",
+                       "give comma-separated mkbound values and ranges such as 1,3-5");
+    return x;
+  };
+  std::vector<int> out;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string item = text.substr(at, end - at);
+    const std::size_t dash = item.find('-', 1);
+    const int first = value(item.substr(0, dash));
+    const int last = dash == std::string::npos ? first : value(item.substr(dash + 1));
+    if (last < first)
+      throw InputError(where, "the range '" + item + "' runs backwards", "write it lowest first");
+    for (int m = first; m <= last; ++m) out.push_back(m);
+    at = end + 1;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+ForceSeries compute_forces(const ForceOptions& o) {
+  namespace fs = std::filesystem;
+  if (o.threads > 0) omp_set_num_threads(o.threads);
+  const std::string case_path = (fs::path(o.rundir) / "case.xml").string();
+  const std::string initial_path = (fs::path(o.rundir) / "initial.h5").string();
+  if (!fs::exists(case_path))
+    throw IoError(case_path,
+                  "no case.xml in the run directory; give the run directory that "
+                  "gencase made and the solver ran");
+  const CaseDef c = read_case_file(case_path);
+  const ParticleFileHeader header = read_particle_header(initial_path, IoComm::serial());
+  const ResolvedConstants k = resolve_constants(c, FluidExtent{true, 0, 0});
+  const Parameters& p = c.parameters;
+  if (p.visco_treatment == 2)
+    throw InputError({case_path, 0, "parameter ViscoTreatment"},
+                     "the case uses laminar + SPS viscosity, whose stress of the step before is "
+                     "not in the parts, so the loads cannot be recomputed from them",
+                     "put a <force> gauge in the case's <special><gauges>: the solver computes "
+                     "it during the run");
+  const bool mdbc = p.boundary == 2;
+  if (mdbc && (header.counts[1] > 0 || header.counts[2] > 0))
+    throw InputError({case_path, 0, "parameter Boundary"},
+                     "the case uses mDBC with moving or floating boundaries, whose normals turn "
+                     "with them and are not in the parts",
+                     "put a <force> gauge in the case's <special><gauges>: the solver computes "
+                     "it during the run");
+  ForceSeries series;
+  series.dim = k.dim;
+  series.mkbound = parse_mkbound(o.mkbound, c.mkfluid_count);
+  solver::LoadTarget target;
+  for (int m : series.mkbound)
+    target.mk.push_back(static_cast<std::uint16_t>(m + c.mkfluid_count + 1));
+  target.point = o.point;
+  if (k.dim == 2) target.point.y = 0;
+
+  // The solver's loop for the case; the targets' particles get materials of their own,
+  // accelerated, with the masses the run gives them (a floating body's masspart).
+  std::unique_ptr<solver::Interactor> interactor = solver::make_interactor(c, k);
+  MaterialTable& table = interactor->materials();
+  table = MaterialTable::standard(k.massfluid, k.massbound, k.rho0, k.b, k.gamma);
+  const CellGrid grid = solver::interaction_grid(c, k);
+  solver::MdbcSettings ms;
+  ms.dim = k.dim;
+  ms.cubic = p.kernel == 1;
+  ms.h = k.h;
+  ms.rho0 = k.rho0;
+  ms.mass_fluid = k.massfluid;
+  ms.threshold = p.mdbc_threshold;
+  ms.dp = header.dp;
+  ms.slip_mode = p.slip_mode;
+  // mDBC: the fixed walls' normals, by id, from initial.h5 (they do not move).
+  std::vector<float> normal_of_id;
+  if (mdbc) {
+    const ParticleArrays initial = read_particle_file(initial_path);
+    if (initial.normal.size() != 3 * initial.size())
+      throw IoError(initial_path,
+                    "the case asks for mDBC but the file holds no normals: run "
+                    "gencase again on the case");
+    std::uint64_t top = 0;
+    for (std::uint64_t id : initial.id) top = std::max(top, id);
+    normal_of_id.assign(3 * (top + 1), 0.0f);
+    for (std::size_t r = 0; r < initial.size(); ++r)
+      std::copy_n(initial.normal.data() + 3 * r, 3, normal_of_id.data() + 3 * initial.id[r]);
+  }
+
+  const std::vector<measure::PartFile> parts = measure::select_parts(o.rundir, o.first, o.last);
+  const solver::Ranks one = solver::Ranks::of(IoComm::serial());
+  bool materials_set = false;
+  for (const measure::PartFile& part : parts) {
+    ParticleFileHeader h;
+    ParticleState s = solver::state_from_arrays(read_particle_file(part.path, &h));
+    if (!materials_set) {
+      // Each target mk's particle type, from the first part.
+      for (std::uint16_t mk : target.mk) {
+        int type = -1;
+        for (std::size_t r = 0; r < s.owned && type < 0; ++r)
+          if (s.mk[r] == mk) type = s.type[r];
+        if (type < 0) continue;
+        solver::Material m = table[static_cast<std::size_t>(type)];
+        m.name += " mk " + std::to_string(mk);
+        if (type == kFloating)
+          for (const FloatingDef& f : c.floatings)
+            if (f.mkbound + c.mkfluid_count + 1 == mk && f.masspart) m.mass = *f.masspart;
+        m.accelerated = true;
+        table.assign_mk(mk, table.add(m));
+      }
+      std::vector<int> missing;
+      for (int m : series.mkbound) {
+        const auto mk = static_cast<std::uint16_t>(m + c.mkfluid_count + 1);
+        if (std::none_of(s.mk.begin(), s.mk.end(), [&](std::uint16_t x) { return x == mk; }))
+          missing.push_back(m);
+      }
+      if (!missing.empty())
+        throw InputError(
+            {"--mkbound '" + o.mkbound + "'", 0, ""},
+            "no particle of " + part.path + " has mkbound " + std::to_string(missing.front()),
+            "name the mkbound of a wall, a moving body or a floating body of the case");
+      materials_set = true;
+    }
+    table.assign(s);
+    if (mdbc) {
+      s.set_has(solver::Field::normal, true);
+      s.normal.assign(3 * s.owned, 0.0f);
+      for (std::size_t r = 0; r < s.owned; ++r)
+        if (s.type[r] == kFixed && 3 * s.id[r] + 2 < normal_of_id.size())
+          std::copy_n(normal_of_id.data() + 3 * s.id[r], 3, s.normal.data() + 3 * r);
+    }
+    // The step's sort: (cell, id) over the global grid, as one rank of the run sorts.
+    CellList cells;
+    cells.build(solver::bounding_grid(grid, s.pos), s.pos, s.id);
+    s.permute(cells.order());
+    if (mdbc) {
+      // The correction the run applies before the first pass (the targets' rows are the ones
+      // whose density the loads read), then the no-penetration condition on the fluid.
+      std::vector<std::uint32_t> rows;
+      for (std::size_t r = 0; r < s.owned; ++r)
+        if (std::binary_search(target.mk.begin(), target.mk.end(), s.mk[r]))
+          rows.push_back(static_cast<std::uint32_t>(r));
+      solver::mdbc_correct(s, cells, {}, rows, ms);
+      if (p.no_penetration == 1) {
+        ScratchArena scratch;
+        solver::mdbc_no_penetration(s, cells, {}, {}, ms, false, scratch);
+      }
+    }
+    solver::Derivatives d;
+    d.with_shift = p.shifting != 0;
+    interactor->compute(s, cells, d, nullptr);
+    const std::vector<solver::WallLoad> loads = solver::sum_wall_loads(
+        s, d.ace, table, std::span<const solver::LoadTarget>(&target, 1), one);
+    series.rows.push_back({part.index, h.time, loads[0]});
+  }
+  return series;
+}
+
+std::string force_csv(const ForceSeries& s) {
+  solver::GaugeDef g;
+  g.kind = solver::GaugeDef::Kind::kForce;
+  std::string text = solver::GaugeSet::header(g, s.dim) + "\n";
+  for (const ForceRow& r : s.rows) {
+    text += number(r.time);
+    const solver::WallLoad& w = r.load;
+    for (double v : {w.force.x, w.force.y, w.force.z, w.moment.x, w.moment.y, w.moment.z})
+      text += "," + number(v);
+    text += "\n";
+  }
+  return text;
+}
+
+}  // namespace sph::forces

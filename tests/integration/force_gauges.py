@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""The solver's <force> gauges and computeforces agree on the same particles.
+
+For each case: gencase, the solver (one rank), then computeforces on the parts with each force
+gauge's mkbound and moment point. At every part time the gauge has a row for, the two must be
+the same numbers, as text: the same pair loop on the same particles, summed on the same
+fixed-point grid. A case computeforces cannot recompute (laminar + SPS, mDBC with moving or
+floating walls) must be refused with exit code 2 and a message naming the run-time gauge.
+
+The force gauges change nothing else: the same case without them gives the same parts, byte
+for byte (a due gauge switches its walls' accelerations on for one pass; the fluid's terms do
+not depend on them).
+
+For the still tank (force_tank2d_Def.xml) the loads must also be the hydrostatic ones: the
+water's weight on all walls together (the fluid at rest: its walls hold it, sum m a = 0, to
+the settling's residual), rho g H^2 / 2 on each side wall.
+
+usage: force_gauges.py GENCASE SOLVER COMPUTEFORCES WORKDIR CASE_DEF.xml...
+"""
+
+import csv
+import os
+import re
+import shutil
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        r = list(csv.reader(f))
+    return r[0], {float(x[0]): x for x in r[1:]}
+
+
+def force_gauges(case_xml):
+    root = ET.parse(case_xml).getroot()
+    out = []
+    for g in root.iter("force"):
+        target = g.find("target")
+        point = g.find("momentpoint")
+        p = "0,0,0"
+        if point is not None:
+            p = ",".join(point.get(a, "0") for a in "xyz")
+        out.append((g.get("name"), target.get("mkbound"), p))
+    return out
+
+
+def check_case(tools, work, def_path):
+    gencase, solver, computeforces = tools
+    name = os.path.basename(def_path).replace("_Def.xml", "")
+    run = os.path.join(work, name)
+    shutil.rmtree(run, ignore_errors=True)
+    subprocess.run([gencase, "-q", def_path, run], check=True)
+    # Parts every 0.05 s, a multiple of every gauge's computedt: a gauge row at each part.
+    subprocess.run([solver, run, "-q", "--threads", "2", "--tout", "0.05"], check=True)
+    gauges = force_gauges(os.path.join(run, "case.xml"))
+    assert gauges, "%s: no force gauge in the case" % name
+    check_same_parts(solver, run, run + "_without")
+    sps = "ViscoTreatment\" value=\"2" in open(os.path.join(run, "case.xml")).read()
+    for gauge, mk, point in gauges:
+        out = os.path.join(work, "%s_%s.csv" % (name, gauge))
+        r = subprocess.run([computeforces, run, "-q", "--mkbound", mk, "--point", point,
+                            "--csv", out], capture_output=True, text=True)
+        if sps:
+            assert r.returncode == 2, "%s: computeforces exited %d on an SPS case" % (name, r.returncode)
+            assert "<force> gauge" in r.stderr, "%s: the refusal does not name the gauge: %s" % (name, r.stderr)
+            print("%s: computeforces refuses laminar + SPS (exit 2)" % name)
+            return
+        assert r.returncode == 0, "%s: computeforces failed: %s" % (name, r.stderr)
+        head_g, g_rows = rows(os.path.join(run, "gauges", gauge + ".csv"))
+        head_c, c_rows = rows(out)
+        assert head_g == head_c, "%s: headers differ: %s / %s" % (gauge, head_g, head_c)
+        checked = 0
+        for t, c in c_rows.items():
+            if t not in g_rows:
+                continue  # the final part, or one between the gauge's times
+            assert c == g_rows[t], "%s %s at t %r: computeforces %s, gauge %s" % (name, gauge, t, c[1:], g_rows[t][1:])
+            checked += 1
+        assert checked >= 3, "%s %s: only %d part times compared" % (name, gauge, checked)
+        print("%s: gauge %s (mkbound %s) and computeforces identical at %d part times" % (name, gauge, mk, checked))
+    if name == "force_tank2d":
+        check_hydrostatic(run)
+
+
+def check_same_parts(solver, run, other):
+    """The run again from the same initial.h5 with the force gauges taken out of case.xml."""
+    shutil.rmtree(other, ignore_errors=True)
+    shutil.copytree(run, other, ignore=shutil.ignore_patterns(
+        "parts", "parts.xdmf", "gauges", "floating", "checkpoint.h5", "run.json", "run.log"))
+    text = open(os.path.join(run, "case.xml")).read()
+    stripped = re.sub(r"\s*<force\b.*?</force>", "", text, flags=re.S)
+    assert stripped != text
+    open(os.path.join(other, "case.xml"), "w").write(stripped)
+    subprocess.run([solver, other, "-q", "--threads", "2", "--tout", "0.05"], check=True)
+    parts = sorted(os.listdir(os.path.join(run, "parts")))
+    assert parts == sorted(os.listdir(os.path.join(other, "parts"))), "%s: other parts" % other
+    for p in parts:
+        with open(os.path.join(run, "parts", p), "rb") as a, open(os.path.join(other, "parts", p), "rb") as b:
+            assert a.read() == b.read(), "%s: parts/%s differs without the force gauges" % (run, p)
+
+
+def check_hydrostatic(run):
+    rho0, g, depth, dp = 1000.0, 9.81, 0.5, 0.02
+    # The water's weight per metre: its particles' mass rho0 dp^2 each (49 columns of 25 between
+    # the walls' first layers).
+    fluid = int(re.search(r"\((\d+) fluid\)", open(os.path.join(run, "run.log")).read()).group(1))
+    weight = fluid * rho0 * dp * dp * g
+    side = 0.5 * rho0 * g * depth ** 2
+    _, total = rows(os.path.join(run, "gauges", "all.csv"))
+    _, left = rows(os.path.join(run, "gauges", "left.csv"))
+    _, right = rows(os.path.join(run, "gauges", "right.csv"))
+    t = max(total)
+    fz = -float(total[t][3])
+    # Sum m a over the fluid is its momentum's rate of change: the settling water's residual,
+    # under 0.5 % of its weight once the start's pressure wave has crossed the tank a few times.
+    assert abs(fz - weight) < 0.005 * weight, "walls hold %g N/m at t %g, the water weighs %g" % (fz, t, weight)
+    assert abs(float(total[t][1])) < 1e-3 * weight, "net horizontal force %s N/m" % total[t][1]
+    # The side walls: rho g H^2 / 2 to within 1 %, the fluid's pressure reaching them through
+    # the kernel's support.
+    fl, fr = -float(left[t][1]), float(right[t][1])
+    for label, f in (("left", fl), ("right", fr)):
+        assert abs(f - side) < 0.01 * side, "%s wall %g N/m, hydrostatic %g" % (label, f, side)
+    print("force_tank2d at t %.3f: walls hold %.1f N/m (weight %.1f), side walls %.1f and %.1f N/m "
+          "(rho g H^2/2 = %.1f)" % (t, fz, weight, fl, fr, side))
+
+
+def main():
+    gencase, solver, computeforces, work = sys.argv[1:5]
+    os.makedirs(work, exist_ok=True)
+    os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
+    for case in sys.argv[5:]:
+        check_case((gencase, solver, computeforces), work, case)
+
+
+if __name__ == "__main__":
+    main()
