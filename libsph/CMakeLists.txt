@@ -14,9 +14,11 @@ add_library(sph
   io/atomic_file.cpp
   neighbour/cell_grid.cpp
   neighbour/cell_list.cpp
-  # sampling: SPH interpolation at points, the free surface along a line
+  # sampling: SPH interpolation at points, the free surface along a line, the particle
+  # measures (maxz, the fluid beyond a section)
   sampling/point_sampler.cpp
   sampling/free_surface.cpp
+  sampling/particle_measures.cpp
   # io: particle files
   io/hdf5_util.cpp
   io/particle_arrays.cpp
@@ -35,7 +37,7 @@ add_library(Breakwater::sph ALIAS sph)
 # Interpolation sums are the same bits wherever they are compiled (the brute-force reference of
 # the tests too): no fused multiply-adds chosen by the optimiser.
 set_source_files_properties(sampling/point_sampler.cpp sampling/free_surface.cpp
-                            PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+                            sampling/particle_measures.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # VTK XML output (vtp_writer), for the tools that write VTK.
 add_library(sph_vtk vtk/vtp_writer.cpp)

@@ -14,13 +14,15 @@ add_library(measuretool_core
   # outputs
   csv_output.cpp
   vtk_output.cpp
+  grid_output.cpp
   plot.cpp
 )
 target_include_directories(measuretool_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..
                            PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(measuretool_core
   PUBLIC Breakwater::sph
-  PRIVATE Breakwater::sph_vtk VTK::CommonCore VTK::CommonDataModel breakwater_options)
+  PRIVATE Breakwater::sph_vtk VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOXML
+          breakwater_options)
 
 add_executable(measuretool main.cpp)
 target_link_libraries(measuretool PRIVATE measuretool_core CLI11::CLI11 breakwater_options)

@@ -45,6 +45,11 @@ std::string series_csv(const MeasureSeries& s, const MeasureOptions& o) {
   for (const SwlSpec& w : s.swl) {
     out += "," + w.name + " x [m]," + w.name + " y [m]," + w.name + " z [m]";
   }
+  for (const MaxzSpec& c : s.maxz) out += "," + c.name + " zmax [m]";
+  const std::string v = s.dim == 2 ? "m^2" : "m^3";
+  for (const FlowSpec& f : s.flow)
+    out += "," + f.name + " beyond [" + v + "]," + f.name + " crossed [" + v + "]," + f.name +
+           " discharge [" + v + "/s]";
   out += '\n';
   for (const PartMeasure& m : s.parts) {
     std::string row = exact(m.time);
@@ -59,6 +64,22 @@ std::string series_csv(const MeasureSeries& s, const MeasureOptions& o) {
     }
     for (const SurfacePoint& w : m.surfaces) {
       row += "," + exact(w.position.x) + "," + exact(w.position.y) + "," + exact(w.position.z);
+    }
+    // A dry column reads its foot, as the solver's maxz gauge does.
+    for (std::size_t c = 0; c < m.maxz.size(); ++c)
+      row += "," + exact(std::isfinite(m.maxz[c]) ? m.maxz[c] : s.maxz[c].column.point0.z);
+    const std::size_t k = static_cast<std::size_t>(&m - s.parts.data());
+    for (std::size_t f = 0; f < m.beyond.size(); ++f) {
+      const double volume = static_cast<double>(m.beyond[f]) * s.fluid_volume;
+      const double first = static_cast<double>(s.parts.front().beyond[f]) * s.fluid_volume;
+      row += "," + exact(volume) + "," + exact(volume - first);
+      if (k == 0) {
+        row += "," + o.dummy;
+      } else {
+        const PartMeasure& before = s.parts[k - 1];
+        const double previous = static_cast<double>(before.beyond[f]) * s.fluid_volume;
+        row += "," + exact((volume - previous) / (m.time - before.time));
+      }
     }
     out += row;
     out += '\n';

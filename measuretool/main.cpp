@@ -8,7 +8,9 @@
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/particle_file.hpp"
 #include "measuretool/csv_output.hpp"
+#include "measuretool/grid_output.hpp"
 #include "measuretool/measure_run.hpp"
 #include "measuretool/part_list.hpp"
 #include "measuretool/plot.hpp"
@@ -44,7 +46,8 @@ void report_outside(const MeasureSeries& s, const MeasureOptions& o) {
 
 int run(MeasureOptions& o, const std::vector<std::string>& point_files,
         const std::vector<std::string>& point_texts, const std::vector<std::string>& line_texts,
-        const std::vector<std::string>& swl_texts, const std::string& vars,
+        const std::vector<std::string>& swl_texts, const std::vector<std::string>& maxz_texts,
+        const std::vector<std::string>& flow_texts, const std::string& vars,
         const std::string& types) {
   const auto start = std::chrono::steady_clock::now();
   for (const std::string& f : point_files) {
@@ -55,6 +58,8 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
     for (const sph::Vec3& x : parse_line(t)) o.points.push_back(x);
   }
   for (const std::string& t : swl_texts) o.swl.push_back(parse_swl(t));
+  for (const std::string& t : maxz_texts) o.maxz.push_back(parse_maxz(t));
+  for (const std::string& t : flow_texts) o.flow.push_back(parse_flow(t));
   o.vars = parse_vars(vars);
   o.types = parse_types(types);
   check_options(o);
@@ -62,13 +67,28 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
   if (!o.bodies_plot.empty()) {
     plot_bodies(o.rundir, o.bodies_plot);
     wrote.push_back(o.bodies_plot);
-    if (o.points.empty() && o.swl.empty()) {
+    if (o.points.empty() && o.swl.empty() && o.maxz.empty() && o.flow.empty()) {
       if (!o.quiet) std::printf("Wrote %s\n", o.bodies_plot.c_str());
       return sph::kExitOk;
     }
   }
 
   const std::vector<PartFile> parts = select_parts(o.rundir, o.first, o.last);
+  if (!o.grid.empty()) {
+    const sph::ParticleFileHeader head = sph::read_particle_header(parts.front().path);
+    const GridSpec g = parse_grid(o.grid, head.dim);
+    check_grid_memory(g, available_memory(), o.grid);
+    const std::size_t n = write_grid_series(parts, o, g, o.grid_out, o.iso_level > 0, o.iso_level);
+    wrote.push_back(o.grid_out + "/ (" + std::to_string(n) + (n == 1 ? " part" : " parts") +
+                    " on " + std::to_string(g.count[0]) + " x " + std::to_string(g.count[1]) +
+                    " x " + std::to_string(g.count[2]) + " points" +
+                    (o.iso_level > 0 ? ", with the surface" : "") + ")");
+    if (o.points.empty() && o.swl.empty() && o.maxz.empty() && o.flow.empty()) {
+      if (!o.quiet)
+        for (const std::string& w : wrote) std::printf("Wrote %s\n", w.c_str());
+      return sph::kExitOk;
+    }
+  }
   const MeasureSeries series = measure_parts(parts, o);
   report_outside(series, o);
 
@@ -101,10 +121,11 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
     auto plural = [](std::size_t n) { return n == 1 ? "" : "s"; };
     std::printf(
         "measuretool: %zu part%s (%ld to %ld, t = %g to %g s), %zu point%s, %zu "
-        "free-surface line%s, in %.2f s\n",
+        "free-surface line%s, %zu column%s, %zu section%s, in %.2f s\n",
         parts.size(), plural(parts.size()), parts.front().index, parts.back().index,
         series.parts.front().time, series.parts.back().time, o.points.size(),
-        plural(o.points.size()), o.swl.size(), plural(o.swl.size()), seconds);
+        plural(o.points.size()), o.swl.size(), plural(o.swl.size()), o.maxz.size(),
+        plural(o.maxz.size()), o.flow.size(), plural(o.flow.size()), seconds);
     for (const std::string& w : wrote) std::printf("Wrote %s\n", w.c_str());
   }
   return sph::kExitOk;
@@ -119,7 +140,7 @@ int main(int argc, char** argv) {
       "(and VTK points, a PNG plot). Points come from DualSPHysics points files (POINTS / "
       "POINTSLIST), --point and --line, in that order. See docs/TOOLS.md."};
   MeasureOptions o;
-  std::vector<std::string> point_files, point_texts, line_texts, swl_texts;
+  std::vector<std::string> point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts;
   std::string vars = "vel,rho,press", types = "fluid";
   long first = -1, last = -1;
   app.add_option("RUNDIR", o.rundir, "run directory (its parts/part_NNNN.h5 are read)")->required();
@@ -145,6 +166,27 @@ int main(int argc, char** argv) {
                  "NAME=x0,y0,z0:x1,y1,z1[:step] (step default dp/2); its x, y, z go in the CSV; "
                  "repeatable")
       ->allow_extra_args(false);
+  app.add_option("--maxz", maxz_texts,
+                 "the highest fluid particle in a vertical column (a run-up or crest level): "
+                 "NAME=x,y,z:height[:distlimit], particles within distlimit (default dp) of "
+                 "the column's axis; its z goes in the CSV; repeatable")
+      ->allow_extra_args(false);
+  app.add_option("--flow", flow_texts,
+                 "the fluid beyond a section (overtopping, discharge): NAME=x,y,z:nx,ny,nz, "
+                 "the plane through x,y,z counted along the normal; the volume beyond, what "
+                 "crossed since the first part and the discharge between parts go in the CSV; "
+                 "repeatable")
+      ->allow_extra_args(false);
+  app.add_option("--grid", o.grid,
+                 "interpolate on a regular grid of points over a box, x0,y0,z0:x1,y1,z1:spacing "
+                 "(in 2D the x-z plane): each part as VTK image data and HDF5 in --grid-out "
+                 "(the --vars, and the kernel sum)");
+  app.add_option("--grid-out", o.grid_out,
+                 "the grid's folder: grid_NNNN.vti, grid_NNNN.h5, grid.pvd (and the surface)");
+  app.add_option("--isosurface", o.iso_level,
+                 "with --grid, the free surface as a surface: the contour of the kernel sum at "
+                 "this level (0.5: half the kernel in the water), surface_NNNN.vtp and "
+                 "surface.pvd (lines in 2D)");
   app.add_option("--swl-coef", o.swl_coef,
                  "free surface where the interpolated mass drops below this times the fluid "
                  "particle mass (default 0.5 in 3D, 0.4 in 2D, as DualSPHysics)");
@@ -174,6 +216,7 @@ int main(int argc, char** argv) {
   if (last >= 0) o.last = last;
 
   return sph::run_guarded("measuretool", [&]() {
-    return run(o, point_files, point_texts, line_texts, swl_texts, vars, types);
+    return run(o, point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts, vars,
+               types);
   });
 }

@@ -95,23 +95,37 @@ TypeMask parse_types(const std::string& text) {
 void check_options(const MeasureOptions& o) {
   const SourceLocation cli{"command line", 0, ""};
   if (!o.bodies_plot.empty()) check_parent_folder(o.bodies_plot, "--bodies-plot");
-  if (!o.bodies_plot.empty() && o.points.empty() && o.swl.empty()) {
+  const bool series = !o.points.empty() || !o.swl.empty() || !o.maxz.empty() || !o.flow.empty();
+  const bool measures = series || !o.grid.empty();
+  if (!o.grid.empty() && o.grid_out.empty())
+    throw InputError({"--grid", 0, ""}, "the grid's files need a folder",
+                     "give --grid-out DIR (grid_NNNN.vti, grid_NNNN.h5, grid.pvd go there)");
+  if (o.grid.empty() && (!o.grid_out.empty() || o.iso_level >= 0))
+    throw InputError({o.grid_out.empty() ? "--isosurface" : "--grid-out", 0, ""},
+                     "is for a grid, and no --grid is given",
+                     "give --grid x0,y0,z0:x1,y1,z1:spacing");
+  if (o.iso_level >= 0 && !(o.iso_level > 0 && o.iso_level < 1))
+    throw InputError({"--isosurface", 0, ""}, "the kernel sum's level must be in (0, 1)",
+                     "0.5 is the free surface (half the kernel in the water)");
+  if (!o.bodies_plot.empty() && !measures) {
     if (!o.csv.empty() || !o.vtk_dir.empty() || !o.plot.empty())
       throw InputError(
           cli, "--csv, --vtk and --plot write what points and lines measure: none given",
           "give points (--point, --line, --points) or --swl lines, or only --bodies-plot");
     return;  // only the bodies' plot: nothing is measured
   }
-  if (o.points.empty() && o.swl.empty()) {
+  if (!measures) {
     throw InputError(cli, "nothing to measure",
                      "give points (--points FILE, --point x,y,z, --line "
-                     "x0,y0,z0:x1,y1,z1:n) and/or free-surface lines (--swl "
-                     "NAME=x0,y0,z0:x1,y1,z1), or --bodies-plot FILE.png for the floating bodies");
+                     "x0,y0,z0:x1,y1,z1:n), free-surface lines (--swl "
+                     "NAME=x0,y0,z0:x1,y1,z1), columns (--maxz), sections (--flow), or "
+                     "--bodies-plot FILE.png for the floating bodies");
   }
-  if (!o.points.empty() && !o.vars.any()) {
+  if ((!o.points.empty() || !o.grid.empty()) && !o.vars.any()) {
     throw InputError(cli, "--vars selects no variable", "e.g. --vars vel,press");
   }
-  if (o.csv.empty() && o.vtk_dir.empty() && o.plot.empty()) {
+  // (the grid alone: its folder is its output)
+  if (series && o.csv.empty() && o.vtk_dir.empty() && o.plot.empty()) {
     throw InputError(cli, "nothing to write",
                      "give --csv FILE (the time series) and/or --vtk DIR, --plot FILE.png");
   }
@@ -130,12 +144,14 @@ void check_options(const MeasureOptions& o) {
         "give --first <= --last");
   }
   std::set<std::string> names;
-  for (const SwlSpec& s : o.swl) {
-    if (!names.insert(s.name).second) {
-      throw InputError({"--swl " + s.name, 0, ""}, "the name is used twice",
-                       "give each free-surface line its own name");
-    }
-  }
+  const auto unique = [&](const std::string& option, const std::string& name) {
+    if (!names.insert(name).second)
+      throw InputError({option + " " + name, 0, ""}, "the name is used twice",
+                       "give each line, column and section (--swl, --maxz, --flow) its own name");
+  };
+  for (const SwlSpec& s : o.swl) unique("--swl", s.name);
+  for (const MaxzSpec& s : o.maxz) unique("--maxz", s.name);
+  for (const FlowSpec& s : o.flow) unique("--flow", s.name);
   if (!o.csv.empty()) check_parent_folder(o.csv, "--csv");
   if (!o.plot.empty()) check_parent_folder(o.plot, "--plot");
   if (!o.vtk_dir.empty()) {

@@ -11,6 +11,7 @@
 #include "core/error.hpp"
 #include "io/particle_file.hpp"
 #include "measuretool/particle_subset.hpp"
+#include "sampling/particle_measures.hpp"
 
 namespace sph::measure {
 
@@ -62,6 +63,9 @@ PartMeasure measure_one(long index, const ParticleArrays& a, const ParticleFileH
     m.surfaces.push_back(
         find_free_surface(spans, sampler.cells(), s.line, fluid, series.swl_mass_limit));
   }
+  for (const MaxzSpec& c : series.maxz)
+    m.maxz.push_back(column_max_z(a.pos, a.type, c.column, h.dim));
+  for (const FlowSpec& f : series.flow) m.beyond.push_back(count_beyond(a.pos, a.type, f.section));
   return m;
 }
 
@@ -77,6 +81,20 @@ MeasureSeries measure_parts(const std::vector<PartFile>& parts, const MeasureOpt
   const double coef = o.swl_coef > 0 ? o.swl_coef : default_surface_mass_limit(head.dim, 1.0);
   series.swl_mass_limit = coef * head.mass_fluid;
   series.swl = o.swl;
+  series.maxz = o.maxz;
+  for (MaxzSpec& c : series.maxz)
+    if (c.column.dist_limit <= 0) c.column.dist_limit = head.dp;
+  series.flow = o.flow;
+  if (head.dim == 2)
+    for (FlowSpec& f : series.flow) {
+      f.section.point.y = f.section.normal.y = 0;
+      if (!(norm(f.section.normal) > 0))
+        throw InputError({"--flow " + f.name, 0, ""},
+                         "the normal has no component in the x-z plane of this 2D run",
+                         "give the direction the flow is counted in, in x and z");
+      f.section.normal = f.section.normal * (1.0 / norm(f.section.normal));
+    }
+  series.fluid_volume = head.mass_fluid / head.rho0;
   series.probe_points = o.points;
   for (SwlSpec& s : series.swl) {
     if (s.line.step <= 0) s.line.step = 0.5 * head.dp;

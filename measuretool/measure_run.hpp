@@ -2,6 +2,7 @@
 // Reads the parts (in parallel over OpenMP threads) and interpolates at the points and free
 // surface lines of each: the series every output is written from.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,8 @@ struct PartMeasure {
   double time = 0;
   std::vector<PointSample> samples;    ///< one per point
   std::vector<SurfacePoint> surfaces;  ///< one per --swl line
+  std::vector<double> maxz;            ///< one per --maxz column: the top, -inf when dry
+  std::vector<std::uint64_t> beyond;   ///< one per --flow section: fluid particles beyond
 };
 
 /// The whole series, parts in index order.
@@ -26,8 +29,11 @@ struct MeasureSeries {
   int dim = 3;
   double dp = 0;
   double h = 0;
-  double swl_mass_limit = 0;       ///< [kg]
-  std::vector<SwlSpec> swl;        ///< with their steps resolved
+  double swl_mass_limit = 0;   ///< [kg]
+  std::vector<SwlSpec> swl;    ///< with their steps resolved
+  std::vector<MaxzSpec> maxz;  ///< with their distances resolved
+  std::vector<FlowSpec> flow;
+  double fluid_volume = 0;         ///< one fluid particle's m / rho0 [m^3, m^2 in 2D]
   std::vector<Vec3> probe_points;  ///< the points and every sample point of the lines
   /// Per point: in how many parts it was more than 2h outside the box of all particles.
   std::vector<long> outside_parts;

@@ -1,6 +1,8 @@
 """Plots a measuretool CSV series: one panel per variable (all points in it), one per
-free-surface line; or a force series (computeforces --plot, or a <force> gauge's
-RUNDIR/gauges/NAME.csv): the force's components in one panel, the moment's in another. Run by measuretool --plot as /usr/bin/python3 -c SCRIPT CSV PNG (the text
+free-surface line, one per --maxz column and per --flow quantity (crossed, discharge); or a
+force series (computeforces --plot, or a <force> gauge's RUNDIR/gauges/NAME.csv): the force's
+components in one panel, the moment's in another. Run by measuretool --plot as
+/usr/bin/python3 -c SCRIPT CSV PNG (the text
 of this file is built into measuretool); also usable on its own:
 /usr/bin/python3 measuretool/plot_series.py series.csv series.png
 
@@ -23,6 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 FORCE_COLUMN = re.compile(r"^([fm])([xyz]) \[(.*)\]$")
 POINT_COLUMN = re.compile(r"^p(\d+) (velx|vely|velz|rho|press|mass|kcorr) \[(.*)\]$")
+PARTICLE_COLUMN = re.compile(r"^(.+) (zmax|beyond|crossed|discharge) \[(.*)\]$")
 SWL_COLUMN = re.compile(r"^(.+) ([xyz]) \[m\]$")
 TITLES = {"velx": "velocity x", "vely": "velocity y", "velz": "velocity z",
           "rho": "density", "press": "pressure", "mass": "interpolated mass",
@@ -54,6 +57,12 @@ def main(csv_path, png_path):
             var = "force" if m.group(1) == "f" else "moment"
             unit_series = panels.setdefault(var, (m.group(3), []))
             unit_series[1].append((f"{m.group(1)}{m.group(2)}", values))
+            continue
+        m = PARTICLE_COLUMN.match(name)  # --maxz columns, --flow sections
+        if m and m.group(2) != "beyond":  # (the volume beyond: crossed holds its change)
+            panels.setdefault(f"{m.group(1)}: {m.group(2)}", (m.group(3), []))[1].append((m.group(1), values))
+            continue
+        if m:
             continue
         m = POINT_COLUMN.match(name)
         if m:
@@ -93,7 +102,9 @@ def main(csv_path, png_path):
         ax.set_ylabel(f"{name}: surface {axis} [m]")
         ax.grid(alpha=0.3)
     axes[-1].set_xlabel("time [s]")
-    fig.suptitle(csv_path.split("/")[-1])
+    # (a temporary CSV, written for the plot alone, is named after the PNG)
+    title = csv_path.split("/")[-1]
+    fig.suptitle(png_path.split("/")[-1].removesuffix(".png") if ".tmp" in title else title)
     fig.tight_layout()
     fig.savefig(png_path, dpi=120, format="png")
 

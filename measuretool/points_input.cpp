@@ -202,18 +202,19 @@ std::vector<Vec3> parse_line(const std::string& text) {
   return out;
 }
 
-SwlSpec parse_swl(const std::string& text) {
-  const SourceLocation where{"--swl '" + text + "'", 0, ""};
-  const std::string fix =
-      "give it as NAME=x0,y0,z0:x1,y1,z1[:step], walked from the first end (in the water for a "
-      "level), e.g. --swl wg1=2.5,0,0:2.5,0,1:0.005";
+namespace {
+
+/// "NAME=a:b[:c]": the name (checked) and the parts after '='; `option` and `fix` for messages.
+std::pair<std::string, std::vector<std::string>> named_parts(const std::string& text,
+                                                             const std::string& option,
+                                                             const std::string& fix) {
+  const SourceLocation where{option + " '" + text + "'", 0, ""};
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError(where, "missing 'NAME='", fix);
-  SwlSpec spec;
-  spec.name = text.substr(0, eq);
-  for (const char c : spec.name) {
+  const std::string name = text.substr(0, eq);
+  for (const char c : name) {
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) {
-      throw InputError(where, "the name '" + spec.name + "' holds '" + std::string(1, c) + "'",
+      throw InputError(where, "the name '" + name + "' holds '" + std::string(1, c) + "'",
                        "use letters, digits, '_', '-' and '.' in gauge names");
     }
   }
@@ -225,6 +226,19 @@ SwlSpec parse_swl(const std::string& text) {
     if (colon == std::string::npos) break;
     from = colon + 1;
   }
+  return {name, parts};
+}
+
+}  // namespace
+
+SwlSpec parse_swl(const std::string& text) {
+  const SourceLocation where{"--swl '" + text + "'", 0, ""};
+  const std::string fix =
+      "give it as NAME=x0,y0,z0:x1,y1,z1[:step], walked from the first end (in the water for a "
+      "level), e.g. --swl wg1=2.5,0,0:2.5,0,1:0.005";
+  auto [name, parts] = named_parts(text, "--swl", fix);
+  SwlSpec spec;
+  spec.name = name;
   if (parts.size() != 2 && parts.size() != 3) {
     throw InputError(
         where,
@@ -242,6 +256,52 @@ SwlSpec parse_swl(const std::string& text) {
       throw InputError(where, "the step '" + step + "' is not a positive number", fix);
     }
   }
+  return spec;
+}
+
+MaxzSpec parse_maxz(const std::string& text) {
+  const SourceLocation where{"--maxz '" + text + "'", 0, ""};
+  const std::string fix =
+      "give it as NAME=x,y,z:height[:distlimit], the column's foot, its height and the distance "
+      "from its axis (default dp), e.g. --maxz crest=4.2,0,0.3:0.5:0.02";
+  auto [name, parts] = named_parts(text, "--maxz", fix);
+  MaxzSpec spec;
+  spec.name = name;
+  if (parts.size() != 2 && parts.size() != 3) {
+    throw InputError(
+        where,
+        "expected 2 or 3 parts after '=' separated by ':', found " + std::to_string(parts.size()),
+        fix);
+  }
+  spec.column.point0 = parse_point(parts[0], "--maxz " + spec.name);
+  const std::string height = trim(parts[1]);
+  if (!to_double(height, spec.column.height) || !(spec.column.height > 0))
+    throw InputError(where, "the height '" + height + "' is not a positive number", fix);
+  if (parts.size() == 3) {
+    const std::string d = trim(parts[2]);
+    if (!to_double(d, spec.column.dist_limit) || !(spec.column.dist_limit > 0))
+      throw InputError(where, "the distance '" + d + "' is not a positive number", fix);
+  }
+  return spec;
+}
+
+FlowSpec parse_flow(const std::string& text) {
+  const SourceLocation where{"--flow '" + text + "'", 0, ""};
+  const std::string fix =
+      "give it as NAME=x,y,z:nx,ny,nz, a point of the section and the direction the flow is "
+      "counted in, e.g. --flow crest=4,0,0.5:1,0,0";
+  auto [name, parts] = named_parts(text, "--flow", fix);
+  FlowSpec spec;
+  spec.name = name;
+  if (parts.size() != 2) {
+    throw InputError(
+        where, "expected 2 parts after '=' separated by ':', found " + std::to_string(parts.size()),
+        fix);
+  }
+  spec.section.point = parse_point(parts[0], "--flow " + spec.name);
+  const Vec3 n = parse_point(parts[1], "--flow " + spec.name);
+  if (!(norm(n) > 0)) throw InputError(where, "the normal is zero", fix);
+  spec.section.normal = n * (1.0 / norm(n));
   return spec;
 }
 

@@ -7,6 +7,7 @@
 
 #include "core/vec3.hpp"
 #include "sampling/free_surface.hpp"
+#include "sampling/particle_measures.hpp"
 
 namespace sph::measure {
 
@@ -35,6 +36,26 @@ struct SwlSpec {
   std::string name;
   SurfaceLine line;
 };
+
+/// --maxz: the highest fluid particle in a column (libsph/sampling/particle_measures.hpp).
+struct MaxzSpec {
+  std::string name;
+  MaxzColumn column;  ///< dist_limit 0: dp (the caller resolves it)
+};
+
+/// --flow: the fluid beyond a section (its normal of unit length).
+struct FlowSpec {
+  std::string name;
+  FlowSection section;
+};
+
+/// "NAME=x,y,z:height[:distlimit]" (--maxz): the column from x,y,z up `height` metres, particles
+/// within distlimit (default dp) of its axis. Throws InputError.
+MaxzSpec parse_maxz(const std::string& text);
+
+/// "NAME=x,y,z:nx,ny,nz" (--flow): the section through x,y,z with normal nx,ny,nz, the fluid
+/// counted on the side the normal points to. Throws InputError.
+FlowSpec parse_flow(const std::string& text);
 
 /// "NAME=x0,y0,z0:x1,y1,z1[:step]" (--swl). Without a step, SurfaceLine::step is 0 (the caller
 /// chooses, measuretool dp / 2). NAME: letters, digits, '_', '-', '.'. Throws InputError.

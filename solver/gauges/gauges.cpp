@@ -12,6 +12,7 @@
 #include "case/xml_doc.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "sampling/particle_measures.hpp"
 #include "sampling/point_sampler.hpp"
 #include "solver/gauges/wall_loads.hpp"
 
@@ -117,7 +118,7 @@ struct Sampled {
 
 }  // namespace
 
-std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp,
+std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp, double h,
                                   double mass_fluid, double time_out, int mkfluid_count) {
   std::vector<GaugeDef> out;
   const XmlDoc doc = XmlDoc::load(case_xml);
@@ -135,12 +136,13 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
     if (kind == "default") continue;
     GaugeDef g;
     g.line = e->GetLineNum();
-    if (kind == "maxz" || kind == "mesh")
+    if (kind == "mesh")
       doc.fail(e, "the gauge type <" + kind + "> is not supported yet",
-               "use swl, velocity or force gauges");
-    if (kind != "swl" && kind != "velocity" && kind != "force")
+               "use swl, maxz, velocity, flow or force gauges (measuretool --grid for a grid)");
+    if (kind != "swl" && kind != "velocity" && kind != "force" && kind != "maxz" && kind != "flow")
       doc.fail(e, "<" + kind + "> is not a gauge type",
-               "use <swl>, <velocity> or <force> (or <default> for the common timing)");
+               "use <swl>, <maxz>, <velocity>, <flow> or <force> (or <default> for the common "
+               "timing)");
     check_attributes(doc, e, {"name"});
     g.name = attr_string(doc, e, "name");
     if (!safe_name(g.name))
@@ -158,6 +160,52 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
           doc.fail(c, std::string("<") + c->Name() + "> is not part of a velocity gauge",
                    "give <point x y z/> and timing elements");
       g.point = attr_vec3(doc, required_child(doc, e, "point"));
+    } else if (kind == "maxz") {
+      g.kind = GaugeDef::Kind::kMaxz;
+      for (const XmlElement* c : active_children(e)) {
+        const std::string n = c->Name();
+        if (!timing.count(n) && n != "point0" && n != "height" && n != "distlimit")
+          doc.fail(c, "<" + n + "> is not part of a maxz gauge",
+                   "give point0, height, distlimit and timing elements");
+      }
+      g.point0 = attr_vec3(doc, required_child(doc, e, "point0"));
+      const XmlElement* height = required_child(doc, e, "height");
+      check_attributes(doc, height, {"value"});
+      g.height = attr_double(doc, height, "value");
+      if (!(g.height > 0))
+        doc.fail(height, "the column's height must be positive", "give it in metres");
+      g.dist_limit = dp;
+      if (const XmlElement* c = optional_child(doc, e, "distlimit")) {
+        check_attributes(doc, c, {"value", "coefdp", "coefh"});
+        const int given = has_attr(c, "value") + has_attr(c, "coefdp") + has_attr(c, "coefh");
+        if (given != 1)
+          doc.fail(c,
+                   "<distlimit> needs exactly one of value (m), coefdp (times dp) and coefh "
+                   "(times h)",
+                   "e.g. <distlimit coefdp=\"1\"/>");
+        g.dist_limit = has_attr(c, "value")    ? attr_double(doc, c, "value")
+                       : has_attr(c, "coefdp") ? dp * attr_double(doc, c, "coefdp")
+                                               : h * attr_double(doc, c, "coefh");
+        if (!(g.dist_limit > 0)) doc.fail(c, "the distance limit must be positive", "dp is usual");
+      }
+    } else if (kind == "flow") {
+      g.kind = GaugeDef::Kind::kFlow;
+      for (const XmlElement* c : active_children(e)) {
+        const std::string n = c->Name();
+        if (!timing.count(n) && n != "point" && n != "normal")
+          doc.fail(c, "<" + n + "> is not part of a flow gauge",
+                   "give point, normal and timing elements");
+      }
+      g.point = attr_vec3(doc, required_child(doc, e, "point"));
+      const XmlElement* normal = required_child(doc, e, "normal");
+      g.normal = attr_vec3(doc, normal);
+      if (dim == 2) g.normal.y = 0;
+      if (!(norm(g.normal) > 0))
+        doc.fail(
+            normal,
+            "the section's normal is zero" + std::string(dim == 2 ? " in the x-z plane" : ""),
+            "give the direction the flow is counted in, e.g. <normal x=\"1\" y=\"0\" z=\"0\"/>");
+      g.normal = g.normal * (1.0 / norm(g.normal));
     } else if (kind == "force") {
       g.kind = GaugeDef::Kind::kForce;
       for (const XmlElement* c : active_children(e))
@@ -227,8 +275,9 @@ GaugeSet::GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings,
     g.def = std::move(d);
     if (g.def.kind == GaugeDef::Kind::kVelocity) {
       g.points = {g.def.point};
-    } else if (g.def.kind == GaugeDef::Kind::kForce) {
-      // no points: the sums over the target's particles
+    } else if (g.def.kind == GaugeDef::Kind::kForce || g.def.kind == GaugeDef::Kind::kMaxz ||
+               g.def.kind == GaugeDef::Kind::kFlow) {
+      // no points: the particles themselves
     } else {
       g.points = surface_line_points({g.def.point0, g.def.point2, g.def.point_step});
     }
@@ -266,6 +315,10 @@ std::vector<std::vector<std::uint16_t>> GaugeSet::force_targets() const {
 
 std::string GaugeSet::header(const GaugeDef& g, int dim) {
   if (g.kind == GaugeDef::Kind::kVelocity) return "time [s],velx [m/s],vely [m/s],velz [m/s]";
+  if (g.kind == GaugeDef::Kind::kMaxz) return "time [s],zmax [m]";
+  if (g.kind == GaugeDef::Kind::kFlow)
+    return dim == 2 ? "time [s],beyond [m^2],crossed [m^2],discharge [m^2/s]"
+                    : "time [s],beyond [m^3],crossed [m^3],discharge [m^3/s]";
   if (g.kind == GaugeDef::Kind::kForce)
     return dim == 2 ? "time [s],fx [N/m],fy [N/m],fz [N/m],mx [N],my [N],mz [N]"
                     : "time [s],fx [N],fy [N],fz [N],mx [N m],my [N m],mz [N m]";
@@ -280,7 +333,7 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
   std::vector<Vec3> points;
   std::vector<std::size_t> due;
   std::vector<LoadTarget> targets;
-  std::vector<std::size_t> force_gauges;
+  std::vector<std::size_t> force_gauges, particle_gauges;
   for (std::size_t k = 0; k < gauges_.size(); ++k) {
     const Gauge& g = gauges_[k];
     if (!gauge_due(t, g.next_compute, g.def.timing)) continue;
@@ -288,6 +341,10 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
     if (g.def.kind == GaugeDef::Kind::kForce) {
       targets.push_back({g.def.mk, g.def.moment_point});
       force_gauges.push_back(k);
+    }
+    if (g.def.kind == GaugeDef::Kind::kMaxz || g.def.kind == GaugeDef::Kind::kFlow) {
+      particle_gauges.push_back(k);
+      continue;
     }
     for (std::size_t p = 0; p < g.points.size(); ++p) {
       const Vec3& x = g.points[p];
@@ -322,6 +379,22 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
   const std::vector<Sampled> all = ranks.gather_to_root(std::span<const Sampled>(mine));
   std::vector<WallLoad> loads;
   if (!targets.empty()) loads = sum_wall_loads(s, ace, materials, targets, ranks);
+  // maxz and flow: over the owned rows (each particle once), a maximum and a count.
+  std::vector<double> top(particle_gauges.size(), -std::numeric_limits<double>::infinity());
+  std::vector<std::uint64_t> beyond(particle_gauges.size(), 0);
+  if (!particle_gauges.empty()) {
+    const std::span<const double> pos(s.pos.data(), 3 * s.owned);
+    const std::span<const std::uint8_t> type(s.type.data(), s.owned);
+    for (std::size_t q = 0; q < particle_gauges.size(); ++q) {
+      const GaugeDef& g = gauges_[particle_gauges[q]].def;
+      if (g.kind == GaugeDef::Kind::kMaxz)
+        top[q] = column_max_z(pos, type, {g.point0, g.height, g.dist_limit}, settings_.dim);
+      else
+        beyond[q] = count_beyond(pos, type, {g.point, g.normal});
+    }
+    ranks.max(std::span<double>(top));
+    ranks.sum(std::span<std::uint64_t>(beyond));
+  }
   for (std::size_t k : due) {
     Gauge& g = gauges_[k];
     while (g.next_compute <= t * (1 + 1e-12)) {
@@ -353,7 +426,22 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
       g.next_output += tm.output_dt;
     }
     std::string row = number(t);
-    if (g.def.kind == GaugeDef::Kind::kForce) {
+    const auto measured =
+        std::find(particle_gauges.begin(), particle_gauges.end(), k) - particle_gauges.begin();
+    if (g.def.kind == GaugeDef::Kind::kMaxz) {
+      const double z = top[measured];
+      row += "," + number(std::isfinite(z) ? z : g.def.point0.z);
+    } else if (g.def.kind == GaugeDef::Kind::kFlow) {
+      const double volume =
+          static_cast<double>(beyond[measured]) * (masses_[3] / settings_.eos.rho0);
+      if (std::isnan(g.first_volume)) g.first_volume = volume;
+      const double rate = std::isnan(g.last_time) || !(t > g.last_time)
+                              ? std::numeric_limits<double>::quiet_NaN()
+                              : (volume - g.last_volume) / (t - g.last_time);
+      row += "," + number(volume) + "," + number(volume - g.first_volume) + "," + number(rate);
+      g.last_volume = volume;
+      g.last_time = t;
+    } else if (g.def.kind == GaugeDef::Kind::kForce) {
       const std::size_t at =
           std::find(force_gauges.begin(), force_gauges.end(), k) - force_gauges.begin();
       const WallLoad& w = loads[at];
@@ -405,6 +493,14 @@ void GaugeSet::resume(const std::string& rundir, double t_previous) {
       if (time <= t_previous) {
         g.rows.push_back(line);
         last_row = time;
+        if (g.def.kind == GaugeDef::Kind::kFlow) {
+          // time, beyond, crossed, discharge: the flow's state is its first and last volume.
+          const char* at = std::strchr(line.c_str(), ',');
+          const double volume = at ? std::strtod(at + 1, nullptr) : std::nan("");
+          if (std::isnan(g.first_volume)) g.first_volume = volume;
+          g.last_volume = volume;
+          g.last_time = time;
+        }
       }
     }
     // The schedule as the uninterrupted run had it when it wrote the checkpoint: every compute

@@ -1,9 +1,12 @@
 #pragma once
 // Run-time gauges (the <special><gauges> section of the case, DualSPHysics's format): swl
 // (the free surface along a line: a water level or a front) and velocity (at a point),
-// computed during the run with the interpolation of measuretool (libsph/sampling), and force
-// (the fluid's force and moment on boundary mk, solver/gauges/wall_loads.hpp, the numbers
-// computeforces gives on the parts), written to RUNDIR/gauges/NAME.csv.
+// computed during the run with the interpolation of measuretool (libsph/sampling); maxz (the
+// highest fluid particle near a vertical line) and flow (the fluid beyond a section: overtopping
+// and discharge), from the particles themselves (libsph/sampling/particle_measures.hpp, as
+// measuretool's --maxz and --flow); and force (the fluid's force and moment on boundary mk,
+// solver/gauges/wall_loads.hpp, the numbers computeforces gives on the parts); each written to
+// RUNDIR/gauges/NAME.csv.
 //
 // Timing, per gauge (each element may override <default>): computedt (default TimeOut),
 // computetime start/end, output (default true here; DualSPHysics's default is false),
@@ -41,7 +44,7 @@ struct GaugeTiming {
 };
 
 struct GaugeDef {
-  enum class Kind { kSwl, kVelocity, kForce } kind = Kind::kVelocity;
+  enum class Kind { kSwl, kVelocity, kForce, kMaxz, kFlow } kind = Kind::kVelocity;
   std::string name;
   GaugeTiming timing;
   Vec3 point;                     ///< velocity
@@ -51,15 +54,19 @@ struct GaugeDef {
   std::vector<int> mkbound;       ///< force: the boundary mk of <target mkbound>, as given
   std::vector<std::uint16_t> mk;  ///< force: the same as stored mk, sorted
   Vec3 moment_point;              ///< force: <momentpoint>, default the origin
+  double height = 0;              ///< maxz: the column from point0 up this far [m]
+  double dist_limit = 0;          ///< maxz: particles this close to its axis [m]
+  Vec3 normal;                    ///< flow: the section through `point`, counted along this
   int line = 0;                   ///< in case.xml
 };
 
 /// Reads the gauges of case.xml (none when the section is absent). InputError (file, line,
-/// element) for an unknown gauge type (maxz and mesh are "not supported yet"), a duplicate or
+/// element) for an unknown gauge type (mesh is "not supported yet"), a duplicate or
 /// unsafe name, a non-positive dt, pointdp or masslimit, a line shorter than its step, a force
-/// gauge without a target or with a bad mk list. `mkfluid_count`: <mkconfig fluidcount> (a
+/// gauge without a target or with a bad mk list, a maxz column of no height, a flow section
+/// without a normal. `h` for maxz's distlimit coefh. `mkfluid_count`: <mkconfig fluidcount> (a
 /// boundary's stored mk is mkbound + mkfluid_count + 1).
-std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp,
+std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp, double h,
                                   double mass_fluid, double time_out, int mkfluid_count);
 
 class GaugeSet {
@@ -97,6 +104,10 @@ class GaugeSet {
     std::vector<Vec3> points;
     double next_compute = 0, next_output = 0;
     std::vector<std::string> rows;  ///< formatted CSV rows, rank 0
+    /// flow: the volume beyond at the first row and at the last one (rank 0; NaN before).
+    double first_volume = std::numeric_limits<double>::quiet_NaN();
+    double last_volume = std::numeric_limits<double>::quiet_NaN();
+    double last_time = std::numeric_limits<double>::quiet_NaN();
   };
   std::vector<Gauge> gauges_;
   SampleSettings settings_;

@@ -79,8 +79,8 @@ class GaugeModule final : public StepModule {
 
 std::unique_ptr<StepModule> make_gauge_module(const Run& run) {
   std::vector<GaugeDef> defs =
-      read_gauges(run.case_path, run.constants.dim, run.constants.dp, run.constants.massfluid,
-                  run.time_out, run.case_def.mkfluid_count);
+      read_gauges(run.case_path, run.constants.dim, run.constants.dp, run.constants.h,
+                  run.constants.massfluid, run.time_out, run.case_def.mkfluid_count);
   if (defs.empty()) return nullptr;
   return std::make_unique<GaugeModule>(std::move(defs), run);
 }

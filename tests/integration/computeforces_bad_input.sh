@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# computeforces and the <force> gauge on bad input: one "error:" line naming the file, line or
-# option and what to do, exit code 2 (bad input) or 3 (file error), and no CSV under its final
-# name.
+# computeforces, and the force, maxz and flow gauges, on bad input: one "error:" line naming the
+# file, line or option and what to do, exit code 2 (bad input) or 3 (file error), and no CSV
+# under its final name.
 #   computeforces_bad_input.sh GENCASE SOLVER COMPUTEFORCES CASE_DEF.xml OUTDIR
 set -uo pipefail
 gencase=$1 solver=$2 computeforces=$3 def=$4 dir=$5
@@ -65,4 +65,14 @@ d=$(gauge notarget '<force name="f"><computedt value="0.01"/></force>')
 expect 2 "case.xml:[0-9]+ <force>: .*target" "$solver" "$d" -q --tmax 0.01
 d=$(gauge stray '<force name="f"><target mkbound="1"/><point x="0" y="0" z="0"/></force>')
 expect 2 "case.xml:[0-9]+ <point>: <point> is not part of a force gauge" "$solver" "$d" -q --tmax 0.01
+d=$(gauge maxzheight '<maxz name="m"><point0 x="0.5" y="0" z="0"/><height value="0"/></maxz>')
+expect 2 "case.xml:[0-9]+ <height>: the column's height must be positive" "$solver" "$d" -q --tmax 0.01
+d=$(gauge maxzdist '<maxz name="m"><point0 x="0.5" y="0" z="0"/><height value="1"/><distlimit value="0.02" coefdp="1"/></maxz>')
+expect 2 "case.xml:[0-9]+ <distlimit>: <distlimit> needs exactly one of value" "$solver" "$d" -q --tmax 0.01
+d=$(gauge flownormal '<flow name="q"><point x="0.5" y="0" z="0"/><normal x="0" y="1" z="0"/></flow>')
+expect 2 "case.xml:[0-9]+ <normal>: the section's normal is zero in the x-z plane" "$solver" "$d" -q --tmax 0.01
+d=$(gauge flownopoint '<flow name="q"><normal x="1" y="0" z="0"/></flow>')
+expect 2 "case.xml:[0-9]+ <flow>: missing <point>" "$solver" "$d" -q --tmax 0.01
+d=$(gauge mesh '<mesh name="g"/>')
+expect 2 "case.xml:[0-9]+ <mesh>: the gauge type <mesh> is not supported yet" "$solver" "$d" -q --tmax 0.01
 exit $fail

@@ -52,6 +52,19 @@ expect 2 "error: --vars 'vel,velx': unknown variable 'velx'; the variables are v
   "$dir/run" --point 0.5,0,0.2 --vars vel,velx "${csv[@]}"
 expect 2 "error: --point '0.5,0': expected x,y,z" "$dir/run" --point 0.5,0 "${csv[@]}"
 expect 2 "error: --swl 'level=0.5,0,0.1': expected 2 or 3 parts" "$dir/run" --swl level=0.5,0,0.1 "${csv[@]}"
+expect 2 "error: --maxz 'top=0.5,0,0:-1': the height '-1' is not a positive number" "$dir/run" --maxz top=0.5,0,0:-1 "${csv[@]}"
+expect 2 "error: --maxz '=0.5,0,0:1': missing 'NAME='" "$dir/run" --maxz =0.5,0,0:1 "${csv[@]}"
+expect 2 "error: --flow 'q=0.5,0,0': expected 2 parts" "$dir/run" --flow q=0.5,0,0 "${csv[@]}"
+expect 2 "error: --flow 'q=0.5,0,0:0,0,0': the normal is zero" "$dir/run" --flow q=0.5,0,0:0,0,0 "${csv[@]}"
+expect 2 "error: --flow q: the normal has no component in the x-z plane" "$dir/run" --flow q=0.5,0,0:0,1,0 "${csv[@]}"
+expect 2 "error: --grid: the grid's files need a folder; give --grid-out DIR" "$dir/run" --grid 0,0,0:1,0,1:0.01
+expect 2 "error: --isosurface: the kernel sum's level must be in \(0, 1\)" "$dir/run" --grid 0,0,0:1,0,1:0.01 --grid-out "$dir/g" --isosurface 2
+expect 2 "error: --grid-out: is for a grid, and no --grid is given" "$dir/run" --grid-out "$dir/g" "${csv[@]}"
+expect 2 "error: --grid '0,0,0:1,0,1:x': the spacing 'x' is not a positive number" "$dir/run" --grid 0,0,0:1,0,1:x --grid-out "$dir/g"
+expect 2 "error: --grid '0,0,0:1,0,1:1e-6': 1000001 x 1 x 1000001 = .* points need .* GiB while they are written, and this machine has .* GiB available" \
+  "$dir/run" --grid 0,0,0:1,0,1:1e-6 --grid-out "$dir/g"
+[[ ! -e "$dir/g" ]] || { echo "FAIL: a refused grid left its folder"; fail=1; }
+expect 2 "error: --maxz top: the name is used twice" "$dir/run" --swl top=0.5,0,0:0.5,0,1 --maxz top=0.5,0,0:1 "${csv[@]}"
 expect 2 "error: --types 'water': unknown particle type 'water'" "$dir/run" --point 0.5,0,0.2 --types water "${csv[@]}"
 expect 2 "error: command line: nothing to write; give --csv FILE" "$dir/run" --point 0.5,0,0.2
 expect 2 "error: command line: nothing to measure" "$dir/run" "${csv[@]}"

@@ -58,6 +58,19 @@
                 <velocity name="vel_x0.5">
                     <point x="0.5" y="0" z="0.1" />
                 </velocity>
+                <maxz name="top_x0.3">
+                    <point0 x="0.3" y="0" z="0" />
+                    <height value="1.4" />
+                    <distlimit coefdp="1" />
+                </maxz>
+                <maxz name="top_x0.7">
+                    <point0 x="0.7" y="0" z="0" />
+                    <height value="1.4" />
+                </maxz>
+                <flow name="past_x0.65">
+                    <point x="0.65" y="0" z="0" />
+                    <normal x="1" y="0" z="0" />
+                </flow>
             </gauges>
         </special>
         <parameters>
