@@ -5,7 +5,8 @@
      crest beyond. Gauges: the water level at x = 1 and 2 m (incident and reflected waves in
      front of the structure), and the run-up along the slope (the free surface found on a line
      0.02 m, one dp, above the slope face, walked from below the still water level up to the
-     crest). mDBC (Boundary 2) keeps the water against the face and the bed. The end-to-end coastal case: copy it, change the waves and the structure.
+     crest), the overtopping (the water that crossed x = 4 m, per metre) and the highest water
+     on the crest. mDBC (Boundary 2) keeps the water against the face and the bed. The end-to-end coastal case: copy it, change the waves and the structure.
      dp = 0.02 m is a coarse resolution (3 particles per wave height). -->
 <case>
     <casedef>
@@ -105,6 +106,15 @@
                     <point2 x="3.99106" y="0" z="0.51789" />
                     <pointdp coefdp="0.25" />
                 </swl>
+                <flow name="overtopping" comment="the water landward of the crest's seaward edge: what crossed it is the overtopping volume per metre">
+                    <point x="4" y="0" z="0.5" />
+                    <normal x="1" y="0" z="0" />
+                </flow>
+                <maxz name="crest" comment="the highest water over the crest, 0.05 m behind its seaward edge (the crest itself, z = 0.5, when dry)">
+                    <point0 x="4.05" y="0" z="0.5" />
+                    <height value="0.5" />
+                    <distlimit coefdp="1" />
+                </maxz>
             </gauges>
         </special>
         <parameters>
