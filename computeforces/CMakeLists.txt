@@ -4,7 +4,7 @@ add_library(computeforces_core force_run.cpp)
 target_include_directories(computeforces_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(computeforces_core
   PUBLIC solver_core measuretool_core
-  PRIVATE breakwater_options)
+  PRIVATE Breakwater::sph_vtk VTK::CommonCore VTK::CommonDataModel breakwater_options)
 target_compile_options(computeforces_core PRIVATE -fno-trapping-math)
 
 add_executable(computeforces main.cpp)

@@ -1,6 +1,14 @@
 #include "computeforces/force_run.hpp"
 
 #include <omp.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeUInt64Array.h>
 
 #include <algorithm>
 #include <charconv>
@@ -8,12 +16,15 @@
 
 #include "case/case_reader.hpp"
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 #include "io/particle_file.hpp"
+#include "kernels/tait_eos.hpp"
 #include "measuretool/part_list.hpp"
 #include "solver/gauges/gauges.hpp"
 #include "solver/parallel/pass_executor.hpp"
 #include "solver/physics/interactor.hpp"
 #include "solver/physics/mdbc.hpp"
+#include "vtk/vtp_writer.hpp"
 
 namespace sph::forces {
 namespace {
@@ -29,6 +40,47 @@ std::string number(double v) {
   char buf[32];
   const auto r = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, r.ptr);
+}
+
+std::string numbered(long index) {
+  char name[64];
+  std::snprintf(name, sizeof name, "forces_%04ld.vtp", index);
+  return name;
+}
+
+/// The target particles of one part with their forces (rows `rows` of `s`).
+void write_particle_forces(const std::string& path, const ParticleState& s,
+                           const std::vector<float>& ace, const MaterialTable& table,
+                           const std::vector<std::uint32_t>& rows) {
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkDoubleArray> force, press;
+  force->SetName("force");
+  force->SetNumberOfComponents(3);
+  press->SetName("press");
+  vtkNew<vtkIntArray> mk;
+  mk->SetName("mk");
+  vtkNew<vtkTypeUInt64Array> id;
+  id->SetName("id");
+  for (std::uint32_t r : rows) {
+    const vtkIdType k = points->InsertNextPoint(s.pos[3 * r], s.pos[3 * r + 1], s.pos[3 * r + 2]);
+    cells->InsertNextCell(1, &k);
+    const solver::Material& m = table[s.material[r]];
+    const double f[3] = {m.mass * ace[3 * r], m.mass * ace[3 * r + 1], m.mass * ace[3 * r + 2]};
+    force->InsertNextTuple(f);
+    press->InsertNextValue(TaitEos{m.rho0, m.b, m.gamma}.pressure(s.rho[r]));
+    mk->InsertNextValue(s.mk[r]);
+    id->InsertNextValue(s.id[r]);
+  }
+  vtkNew<vtkPolyData> poly;
+  poly->SetPoints(points);
+  poly->SetVerts(cells);
+  poly->GetPointData()->AddArray(force);
+  poly->GetPointData()->AddArray(press);
+  poly->GetPointData()->AddArray(mk);
+  poly->GetPointData()->AddArray(id);
+  write_vtp_atomically(path, poly);
 }
 
 }  // namespace
@@ -129,6 +181,11 @@ ForceSeries compute_forces(const ForceOptions& o) {
   }
 
   const std::vector<measure::PartFile> parts = measure::select_parts(o.rundir, o.first, o.last);
+  if (!o.vtk_dir.empty()) {
+    std::error_code ec;
+    fs::create_directories(o.vtk_dir, ec);
+    if (ec) throw IoError(o.vtk_dir, "cannot create the --vtk folder: " + ec.message());
+  }
   const solver::Ranks one = solver::Ranks::of(IoComm::serial());
   bool materials_set = false;
   for (const measure::PartFile& part : parts) {
@@ -174,13 +231,13 @@ ForceSeries compute_forces(const ForceOptions& o) {
     CellList cells;
     cells.build(solver::bounding_grid(grid, s.pos), s.pos, s.id);
     s.permute(cells.order());
+    std::vector<std::uint32_t> rows;  // the targets' rows
+    for (std::size_t r = 0; r < s.owned; ++r)
+      if (std::binary_search(target.mk.begin(), target.mk.end(), s.mk[r]))
+        rows.push_back(static_cast<std::uint32_t>(r));
     if (mdbc) {
       // The correction the run applies before the first pass (the targets' rows are the ones
       // whose density the loads read), then the no-penetration condition on the fluid.
-      std::vector<std::uint32_t> rows;
-      for (std::size_t r = 0; r < s.owned; ++r)
-        if (std::binary_search(target.mk.begin(), target.mk.end(), s.mk[r]))
-          rows.push_back(static_cast<std::uint32_t>(r));
       solver::mdbc_correct(s, cells, {}, rows, ms);
       if (p.no_penetration == 1) {
         ScratchArena scratch;
@@ -193,6 +250,19 @@ ForceSeries compute_forces(const ForceOptions& o) {
     const std::vector<solver::WallLoad> loads = solver::sum_wall_loads(
         s, d.ace, table, std::span<const solver::LoadTarget>(&target, 1), one);
     series.rows.push_back({part.index, h.time, loads[0]});
+    if (!o.vtk_dir.empty())
+      write_particle_forces((fs::path(o.vtk_dir) / numbered(part.index)).string(), s, d.ace, table,
+                            rows);
+  }
+  if (!o.vtk_dir.empty()) {
+    std::string xml =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  "
+        "<Collection>\n";
+    for (const ForceRow& r : series.rows)
+      xml +=
+          "    <DataSet timestep=\"" + number(r.time) + "\" file=\"" + numbered(r.part) + "\"/>\n";
+    xml += "  </Collection>\n</VTKFile>\n";
+    write_file_atomically((fs::path(o.vtk_dir) / "forces.pvd").string(), xml);
   }
   return series;
 }

@@ -25,6 +25,7 @@ struct ForceOptions {
   Vec3 point;           ///< moments about this point
   std::optional<long> first, last;
   std::string csv, plot;
+  std::string vtk_dir;  ///< per-particle forces: DIR/forces_NNNN.vtp and DIR/forces.pvd
   int threads = 0;
   bool quiet = false;
 };
@@ -44,8 +45,9 @@ struct ForceSeries {
 /// Parses a mkbound list ("1,3-5"): InputError naming --mkbound and the bad item.
 std::vector<int> parse_mkbound(const std::string& text, int mkfluid_count);
 
-/// The loads over the selected parts. Throws InputError (bad mk, a case it cannot compute) or
-/// IoError (missing files).
+/// The loads over the selected parts; with o.vtk_dir, each part's target particles with their
+/// force m_a a_a (and pressure, mk, id) as DIR/forces_NNNN.vtp, the series as DIR/forces.pvd.
+/// Throws InputError (bad mk, a case it cannot compute) or IoError (missing files).
 ForceSeries compute_forces(const ForceOptions& o);
 
 /// The series as CSV, the columns of a <force> gauge's file.

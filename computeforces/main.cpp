@@ -20,9 +20,9 @@ using namespace sph::forces;
 int run(ForceOptions& o, const std::string& point) {
   const auto start = std::chrono::steady_clock::now();
   if (!point.empty()) o.point = sph::measure::parse_point(point);
-  if (o.csv.empty() && o.plot.empty())
+  if (o.csv.empty() && o.plot.empty() && o.vtk_dir.empty())
     throw sph::InputError({"--csv, --plot", 0, ""}, "no output asked for",
-                          "give --csv FILE.csv and/or --plot FILE.png");
+                          "give --csv FILE.csv, --plot FILE.png and/or --vtk DIR");
   const ForceSeries series = compute_forces(o);
   const std::string text = force_csv(series);
   std::vector<std::string> wrote;
@@ -30,6 +30,7 @@ int run(ForceOptions& o, const std::string& point) {
     sph::write_file_atomically(o.csv, text);
     wrote.push_back(o.csv);
   }
+  if (!o.vtk_dir.empty()) wrote.push_back(o.vtk_dir + "/forces_NNNN.vtp, forces.pvd");
   if (!o.plot.empty()) {
     std::string csv = o.csv;
     if (csv.empty()) {  // the plot reads a CSV: a temporary one
@@ -76,6 +77,9 @@ int main(int argc, char** argv) {
   app.add_option("--point", point, "moments about this point x,y,z [m] (default 0,0,0)");
   app.add_option("--csv", o.csv, "write the time series here");
   app.add_option("--plot", o.plot, "plot the force and moment into this PNG (matplotlib)");
+  app.add_option("--vtk", o.vtk_dir,
+                 "each part's target particles with their force (and pressure, mk, id) as "
+                 "DIR/forces_NNNN.vtp, and DIR/forces.pvd, for ParaView");
   app.add_option("--first", first, "first part index to read (default: the first there is)")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--last", last, "last part index to read (default: the last there is)")

@@ -40,8 +40,13 @@ expect 2 "error: --csv, --plot: no output asked for; give --csv" "${cf[@]}" "$di
 expect 2 "error: --point '1,2': " "${cf[@]}" "$dir/run" --mkbound 1 --point 1,2 "${csv[@]}"
 expect 3 "error: $dir/nowhere/case.xml: no case.xml in the run directory" "${cf[@]}" "$dir/nowhere" --mkbound 1 "${csv[@]}"
 expect 2 "--mkbound is required" "${cf[@]}" "$dir/run" "${csv[@]}"
-expect 0 "" "${cf[@]}" "$dir/run" --mkbound 0-2 -q "${csv[@]}"
+expect 0 "" "${cf[@]}" "$dir/run" --mkbound 0-2 -q "${csv[@]}" --vtk "$dir/vtk"
 [[ -s "$dir/out.csv" ]] || { echo "FAIL: the good run wrote no CSV"; fail=1; }
+# The per-particle forces: one file per part, listed in the series, the wall's 381 particles in it.
+[[ -s "$dir/vtk/forces_0000.vtp" && $(grep -c "<DataSet" "$dir/vtk/forces.pvd") == 1 ]] ||
+  { echo "FAIL: --vtk wrote no forces_0000.vtp or forces.pvd"; fail=1; }
+grep -q 'NumberOfPoints="381"' "$dir/vtk/forces_0000.vtp" ||
+  { echo "FAIL: forces_0000.vtp does not hold the walls' 381 particles"; fail=1; }
 
 # The gauge: a mkbound no particle has, a list that does not parse, a force gauge without its
 # target, and a stray element; each names case.xml's line.
