@@ -15,6 +15,7 @@ add_library(measuretool_core
   csv_output.cpp
   vtk_output.cpp
   grid_output.cpp
+  wall_sensors.cpp
   plot.cpp
 )
 target_include_directories(measuretool_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..

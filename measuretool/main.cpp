@@ -15,6 +15,7 @@
 #include "measuretool/part_list.hpp"
 #include "measuretool/plot.hpp"
 #include "measuretool/vtk_output.hpp"
+#include "measuretool/wall_sensors.hpp"
 
 namespace {
 
@@ -47,7 +48,8 @@ void report_outside(const MeasureSeries& s, const MeasureOptions& o) {
 int run(MeasureOptions& o, const std::vector<std::string>& point_files,
         const std::vector<std::string>& point_texts, const std::vector<std::string>& line_texts,
         const std::vector<std::string>& swl_texts, const std::vector<std::string>& maxz_texts,
-        const std::vector<std::string>& flow_texts, const std::string& vars,
+        const std::vector<std::string>& flow_texts, const std::vector<std::string>& wall_texts,
+        const std::string& peaks, double peak_window, const std::string& vars,
         const std::string& types) {
   const auto start = std::chrono::steady_clock::now();
   for (const std::string& f : point_files) {
@@ -57,12 +59,27 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
   for (const std::string& t : line_texts) {
     for (const sph::Vec3& x : parse_line(t)) o.points.push_back(x);
   }
+  for (const std::string& t : wall_texts) {
+    const std::vector<sph::Vec3> at = wall_sensors(o.rundir, parse_wall(t), t);
+    o.points.insert(o.points.end(), at.begin(), at.end());
+    if (!o.quiet)
+      std::printf("measuretool: --wall %s: %zu sensors on the face\n", t.c_str(), at.size());
+  }
   for (const std::string& t : swl_texts) o.swl.push_back(parse_swl(t));
   for (const std::string& t : maxz_texts) o.maxz.push_back(parse_maxz(t));
   for (const std::string& t : flow_texts) o.flow.push_back(parse_flow(t));
   o.vars = parse_vars(vars);
   o.types = parse_types(types);
   check_options(o);
+  if (!peaks.empty()) {
+    if (o.points.empty() || !o.vars.press)
+      throw sph::InputError({"--peaks", 0, ""},
+                            "is each point's peak pressure: no point or no press",
+                            "give points (--wall, --point, ...) and keep press in --vars");
+    if (!(peak_window >= 0))
+      throw sph::InputError({"--peak-window", 0, ""}, "must be a time >= 0 in seconds",
+                            "0 (the default) filters nothing");
+  }
   std::vector<std::string> wrote;
   if (!o.bodies_plot.empty()) {
     plot_bodies(o.rundir, o.bodies_plot);
@@ -92,6 +109,10 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
   const MeasureSeries series = measure_parts(parts, o);
   report_outside(series, o);
 
+  if (!peaks.empty()) {
+    sph::write_file_atomically(peaks, peaks_csv(series, o.points, peak_window));
+    wrote.push_back(peaks);
+  }
   if (!o.csv.empty()) {
     write_series_csv(o.csv, series, o);
     wrote.push_back(o.csv + (o.points.empty() ? "" : " (+ " + points_csv_path(o.csv) + ")"));
@@ -140,7 +161,10 @@ int main(int argc, char** argv) {
       "(and VTK points, a PNG plot). Points come from DualSPHysics points files (POINTS / "
       "POINTSLIST), --point and --line, in that order. See docs/TOOLS.md."};
   MeasureOptions o;
-  std::vector<std::string> point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts;
+  std::vector<std::string> point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts,
+      wall_texts;
+  std::string peaks;
+  double peak_window = 0;
   std::string vars = "vel,rho,press", types = "fluid";
   long first = -1, last = -1;
   app.add_option("RUNDIR", o.rundir, "run directory (its parts/part_NNNN.h5 are read)")->required();
@@ -177,6 +201,17 @@ int main(int argc, char** argv) {
                  "crossed since the first part and the discharge between parts go in the CSV; "
                  "repeatable")
       ->allow_extra_args(false);
+  app.add_option("--wall", wall_texts,
+                 "pressure sensors on a fixed wall's face: MKBOUND[:offset], one point per "
+                 "boundary particle next to the surface, offset (default dp/2) into the water "
+                 "along its mDBC normal (initial.h5); they follow the other points; repeatable")
+      ->allow_extra_args(false);
+  app.add_option("--peaks", peaks,
+                 "each point's peak pressure over the parts, raw and low-pass filtered, into "
+                 "this CSV");
+  app.add_option("--peak-window", peak_window,
+                 "the filter of --peaks: a centred moving average over this many seconds of "
+                 "the parts' series (default 0: none)");
   app.add_option("--grid", o.grid,
                  "interpolate on a regular grid of points over a box, x0,y0,z0:x1,y1,z1:spacing "
                  "(in 2D the x-z plane): each part as VTK image data and HDF5 in --grid-out "
@@ -216,7 +251,7 @@ int main(int argc, char** argv) {
   if (last >= 0) o.last = last;
 
   return sph::run_guarded("measuretool", [&]() {
-    return run(o, point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts, vars,
-               types);
+    return run(o, point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts,
+               wall_texts, peaks, peak_window, vars, types);
   });
 }

@@ -72,11 +72,13 @@ add_test(NAME solver_gauges_vs_measuretool
 set_tests_properties(solver_gauges_vs_measuretool PROPERTIES LABELS "integration" TIMEOUT 300)
 # The solver's force gauges give computeforces's numbers on the same parts (DBC, mDBC with the
 # no-penetration condition, a moving paddle, a floating body, shifting), computeforces refuses
-# laminar + SPS, and the still tank's walls hold the hydrostatic loads.
+# laminar + SPS, the still tank's walls hold the hydrostatic loads (DBC and mDBC), and
+# measuretool's wall sensors read its hydrostatic pressure.
 set(force_cases ${PROJECT_SOURCE_DIR}/tests/mpi_solver/cases)
 add_test(NAME solver_force_gauges_vs_computeforces
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/force_gauges.py $<TARGET_FILE:gencase>
-                 $<TARGET_FILE:solver> $<TARGET_FILE:computeforces> ${CMAKE_CURRENT_BINARY_DIR}/force_gauges
+                 $<TARGET_FILE:solver> $<TARGET_FILE:computeforces> $<TARGET_FILE:measuretool>
+                 ${CMAKE_CURRENT_BINARY_DIR}/force_gauges
                  ${CMAKE_CURRENT_SOURCE_DIR}/force_tank2d_Def.xml ${force_cases}/dambreak2d_nopen_mpi_Def.xml
                  ${force_cases}/waveflume_mpi_Def.xml ${force_cases}/floating2d_mpi_Def.xml
                  ${force_cases}/dambreak2d_shift_mpi_Def.xml ${force_cases}/dambreak2d_sps_mpi_Def.xml)

@@ -15,7 +15,12 @@ For the still tank (force_tank2d_Def.xml) the loads must also be the hydrostatic
 water's weight on all walls together (the fluid at rest: its walls hold it, sum m a = 0, to
 the settling's residual), rho g H^2 / 2 on each side wall.
 
-usage: force_gauges.py GENCASE SOLVER COMPUTEFORCES WORKDIR CASE_DEF.xml...
+The still tank runs twice, with DBC and with mDBC (Boundary 2): the second also places
+measuretool's pressure sensors on its left wall (--wall, from the wall particles' normals) and
+checks them against rho0 g (z_top - z) within rho0 g dp / 2, half a particle of head (the
+interpolation's resolution), and --peaks against the series.
+
+usage: force_gauges.py GENCASE SOLVER COMPUTEFORCES MEASURETOOL WORKDIR CASE_DEF.xml...
 """
 
 import csv
@@ -47,7 +52,7 @@ def force_gauges(case_xml):
 
 
 def check_case(tools, work, def_path):
-    gencase, solver, computeforces = tools
+    gencase, solver, computeforces, measuretool = tools
     name = os.path.basename(def_path).replace("_Def.xml", "")
     run = os.path.join(work, name)
     shutil.rmtree(run, ignore_errors=True)
@@ -79,8 +84,10 @@ def check_case(tools, work, def_path):
             checked += 1
         assert checked >= 3, "%s %s: only %d part times compared" % (name, gauge, checked)
         print("%s: gauge %s (mkbound %s) and computeforces identical at %d part times" % (name, gauge, mk, checked))
-    if name == "force_tank2d":
+    if name.startswith("force_tank2d"):
         check_hydrostatic(run)
+    if name == "force_tank2d_mdbc":
+        check_wall_sensors(measuretool, run, work)
 
 
 def check_same_parts(solver, run, other):
@@ -125,12 +132,55 @@ def check_hydrostatic(run):
           "(rho g H^2/2 = %.1f)" % (t, fz, weight, fl, fr, side))
 
 
+def check_wall_sensors(measuretool, run, work):
+    rho0, g, dp = 1000.0, 9.81, 0.02
+    csv_path, peaks = os.path.join(work, "wall.csv"), os.path.join(work, "wall_peaks.csv")
+    subprocess.run([measuretool, run, "-q", "--wall", "1", "--vars", "press", "--csv", csv_path,
+                    "--peaks", peaks], check=True)
+    head, series = rows(csv_path)
+    with open(os.path.splitext(csv_path)[0] + "_points.csv") as f:
+        where = [(float(r[1]), float(r[3])) for r in list(csv.reader(f))[1:]]
+    assert len(where) >= 20, "only %d sensors on the left wall" % len(where)
+    # On the face (x = dp/2) plus dp/2 into the water, below the water's top (the wall's own top,
+    # z 0.7, faces up and has sensors of its own; the bottom corner's look along the diagonal).
+    face = [(x, z) for x, z in where if 1.5 * dp < z < 0.5]
+    assert len(face) >= 20 and all(abs(x - dp) < 1e-6 for x, z in face), "sensors not at x = dp: %s" % face[:3]
+    t = max(series)
+    top = 0.5 + dp / 2  # the top fluid row at z = 0.5 (25 rows from z = dp), the water half a dp above
+    checked = 0
+    for k, (x, z) in enumerate(where):
+        p = float(series[t][1 + k])
+        if z < 2 * dp or z > 0.4:  # the corner's sensor and those whose kernel reaches the surface
+            continue
+        expected = rho0 * g * (top - z)
+        assert abs(p - expected) < rho0 * g * dp / 2, "sensor at z %.3f: %.1f Pa, hydrostatic %.1f" % (z, p, expected)
+        checked += 1
+    with open(peaks) as f:
+        peak_rows = list(csv.reader(f))[1:]
+    assert len(peak_rows) == len(where)
+    for k, r in enumerate(peak_rows):
+        values = [float(series[u][1 + k]) for u in series if series[u][1 + k] != "nan"]
+        if values:
+            # (the series CSV has 9 significant digits, the peaks file the exact value)
+            assert abs(float(r[4]) - max(values)) <= 1e-8 * abs(max(values)), \
+                "sensor %d: peak %s, series max %r" % (k, r[4], max(values))
+    print("force_tank2d_mdbc: %d wall sensors within rho0 g dp / 2 of hydrostatic at t %.3f; peaks match" % (checked, t))
+
+
 def main():
-    gencase, solver, computeforces, work = sys.argv[1:5]
+    gencase, solver, computeforces, measuretool, work = sys.argv[1:6]
     os.makedirs(work, exist_ok=True)
     os.environ["OMP_WAIT_POLICY"] = "PASSIVE"
-    for case in sys.argv[5:]:
-        check_case((gencase, solver, computeforces), work, case)
+    for case in sys.argv[6:]:
+        check_case((gencase, solver, computeforces, measuretool), work, case)
+        if case.endswith("force_tank2d_Def.xml"):
+            # The same tank with mDBC.
+            text = open(case).read()
+            text = re.sub(r'(<parameter key="Boundary" value=")1(")', r"\g<1>2\g<2>", text)
+            assert 'key="Boundary" value="2"' in text
+            mdbc = os.path.join(work, "force_tank2d_mdbc_Def.xml")
+            open(mdbc, "w").write(text)
+            check_case((gencase, solver, computeforces, measuretool), work, mdbc)
 
 
 if __name__ == "__main__":

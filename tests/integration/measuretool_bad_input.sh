@@ -64,6 +64,10 @@ expect 2 "error: --grid '0,0,0:1,0,1:x': the spacing 'x' is not a positive numbe
 expect 2 "error: --grid '0,0,0:1,0,1:1e-6': 1000001 x 1 x 1000001 = .* points need .* GiB while they are written, and this machine has .* GiB available" \
   "$dir/run" --grid 0,0,0:1,0,1:1e-6 --grid-out "$dir/g"
 [[ ! -e "$dir/g" ]] || { echo "FAIL: a refused grid left its folder"; fail=1; }
+expect 3 "error: .*initial.h5: holds no normals, which --wall places its sensors from: gencase writes them for cases with mDBC" "$dir/run" --wall 0 "${csv[@]}"
+expect 2 "error: --wall 'x:0.01': 'x' is not a boundary mk" "$dir/run" --wall x:0.01 "${csv[@]}"
+expect 2 "error: --wall '0:-1': the offset '-1' is not a number >= 0" "$dir/run" --wall 0:-1 "${csv[@]}"
+expect 2 "error: --peaks: is each point's peak pressure: no point or no press" "$dir/run" --swl a=0.5,0,0:0.5,0,1 --peaks "$dir/peaks.csv" "${csv[@]}"
 expect 2 "error: --maxz top: the name is used twice" "$dir/run" --swl top=0.5,0,0:0.5,0,1 --maxz top=0.5,0,0:1 "${csv[@]}"
 expect 2 "error: --types 'water': unknown particle type 'water'" "$dir/run" --point 0.5,0,0.2 --types water "${csv[@]}"
 expect 2 "error: command line: nothing to write; give --csv FILE" "$dir/run" --point 0.5,0,0.2
