@@ -144,3 +144,25 @@ add_test(NAME validation_floating_heave
 set_tests_properties(validation_floating_heave PROPERTIES TIMEOUT 3600
                      LABELS validation RESOURCE_LOCK breakwater_cores
                      ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# Hydrostatic loads (docs/VALIDATION.md, "Loads on walls"): the side walls of a still tank hold
+# rho g H^2 W / 2 (within 0.5 %) at a third of the depth (within dp / 4), and all the walls
+# together the water's weight (within 0.1 %), in 2D at dp 0.02 and 0.01 and in 3D at dp 0.02,
+# with DBC and mDBC; the force gauges on each wall measure them, and measuretool's wall sensors
+# the pressure on the left wall (mDBC, 2D).
+foreach(dim 2d 3d)
+  if(dim STREQUAL 2d)
+    set(dps 0.02 0.01)
+  else()
+    set(dps 0.02)
+  endif()
+  add_test(NAME validation_hydrostatic_force_${dim}
+           COMMAND ${validation_python} ${CMAKE_CURRENT_SOURCE_DIR}/hydrostatic_force.py
+                   --case ${CMAKE_CURRENT_SOURCE_DIR}/cases/hydrostatic_tank${dim}_Def.xml --dp ${dps}
+                   --boundary 1 2 ${validation_tools} --measuretool $<TARGET_FILE:measuretool>
+                   --work ${CMAKE_CURRENT_BINARY_DIR}/hydrostatic_work
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/hydrostatic)
+  set_tests_properties(validation_hydrostatic_force_${dim} PROPERTIES TIMEOUT 3600
+                       LABELS validation RESOURCE_LOCK breakwater_cores
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+endforeach()
