@@ -46,6 +46,8 @@ std::string series_csv(const MeasureSeries& s, const MeasureOptions& o) {
     out += "," + w.name + " x [m]," + w.name + " y [m]," + w.name + " z [m]";
   }
   for (const MaxzSpec& c : s.maxz) out += "," + c.name + " zmax [m]";
+  for (const RunupSpec& r : s.runup)
+    out += "," + r.name + " x [m]," + r.name + " y [m]," + r.name + " z [m]";
   const std::string v = s.dim == 2 ? "m^2" : "m^3";
   for (const FlowSpec& f : s.flow)
     out += "," + f.name + " beyond [" + v + "]," + f.name + " crossed [" + v + "]," + f.name +
@@ -68,6 +70,10 @@ std::string series_csv(const MeasureSeries& s, const MeasureOptions& o) {
     // A dry column reads its foot, as the solver's maxz gauge does.
     for (std::size_t c = 0; c < m.maxz.size(); ++c)
       row += "," + exact(std::isfinite(m.maxz[c]) ? m.maxz[c] : s.maxz[c].column.point0.z);
+    for (std::size_t r = 0; r < m.runup.size(); ++r) {
+      const Vec3 tip = runup_point(s.runup[r].line, m.runup[r]);
+      row += "," + exact(tip.x) + "," + exact(tip.y) + "," + exact(tip.z);
+    }
     const std::size_t k = static_cast<std::size_t>(&m - s.parts.data());
     for (std::size_t f = 0; f < m.beyond.size(); ++f) {
       const double volume = static_cast<double>(m.beyond[f]) * s.fluid_volume;

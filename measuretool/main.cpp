@@ -48,9 +48,9 @@ void report_outside(const MeasureSeries& s, const MeasureOptions& o) {
 int run(MeasureOptions& o, const std::vector<std::string>& point_files,
         const std::vector<std::string>& point_texts, const std::vector<std::string>& line_texts,
         const std::vector<std::string>& swl_texts, const std::vector<std::string>& maxz_texts,
-        const std::vector<std::string>& flow_texts, const std::vector<std::string>& wall_texts,
-        const std::string& peaks, double peak_window, const std::string& vars,
-        const std::string& types) {
+        const std::vector<std::string>& flow_texts, const std::vector<std::string>& runup_texts,
+        const std::vector<std::string>& wall_texts, const std::string& peaks, double peak_window,
+        const std::string& vars, const std::string& types) {
   const auto start = std::chrono::steady_clock::now();
   for (const std::string& f : point_files) {
     for (const sph::Vec3& x : read_points_file(f)) o.points.push_back(x);
@@ -68,6 +68,7 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
   for (const std::string& t : swl_texts) o.swl.push_back(parse_swl(t));
   for (const std::string& t : maxz_texts) o.maxz.push_back(parse_maxz(t));
   for (const std::string& t : flow_texts) o.flow.push_back(parse_flow(t));
+  for (const std::string& t : runup_texts) o.runup.push_back(parse_runup(t));
   o.vars = parse_vars(vars);
   o.types = parse_types(types);
   check_options(o);
@@ -84,7 +85,7 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
   if (!o.bodies_plot.empty()) {
     plot_bodies(o.rundir, o.bodies_plot);
     wrote.push_back(o.bodies_plot);
-    if (o.points.empty() && o.swl.empty() && o.maxz.empty() && o.flow.empty()) {
+    if (o.points.empty() && o.swl.empty() && o.maxz.empty() && o.flow.empty() && o.runup.empty()) {
       if (!o.quiet) std::printf("Wrote %s\n", o.bodies_plot.c_str());
       return sph::kExitOk;
     }
@@ -100,7 +101,7 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
                     " on " + std::to_string(g.count[0]) + " x " + std::to_string(g.count[1]) +
                     " x " + std::to_string(g.count[2]) + " points" +
                     (o.iso_level > 0 ? ", with the surface" : "") + ")");
-    if (o.points.empty() && o.swl.empty() && o.maxz.empty() && o.flow.empty()) {
+    if (o.points.empty() && o.swl.empty() && o.maxz.empty() && o.flow.empty() && o.runup.empty()) {
       if (!o.quiet)
         for (const std::string& w : wrote) std::printf("Wrote %s\n", w.c_str());
       return sph::kExitOk;
@@ -162,7 +163,7 @@ int main(int argc, char** argv) {
       "POINTSLIST), --point and --line, in that order. See docs/TOOLS.md."};
   MeasureOptions o;
   std::vector<std::string> point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts,
-      wall_texts;
+      wall_texts, runup_texts;
   std::string peaks;
   double peak_window = 0;
   std::string vars = "vel,rho,press", types = "fluid";
@@ -194,6 +195,11 @@ int main(int argc, char** argv) {
                  "the highest fluid particle in a vertical column (a run-up or crest level): "
                  "NAME=x,y,z:height[:distlimit], particles within distlimit (default dp) of "
                  "the column's axis; its z goes in the CSV; repeatable")
+      ->allow_extra_args(false);
+  app.add_option("--runup", runup_texts,
+                 "how far up a slope the water reaches: NAME=x0,y0,z0:x1,y1,z1[:distlimit], a "
+                 "line along the slope from below the still level, fluid particles within "
+                 "distlimit (default dp) of it; the tip's x, y, z go in the CSV; repeatable")
       ->allow_extra_args(false);
   app.add_option("--flow", flow_texts,
                  "the fluid beyond a section (overtopping, discharge): NAME=x,y,z:nx,ny,nz, "
@@ -252,6 +258,6 @@ int main(int argc, char** argv) {
 
   return sph::run_guarded("measuretool", [&]() {
     return run(o, point_files, point_texts, line_texts, swl_texts, maxz_texts, flow_texts,
-               wall_texts, peaks, peak_window, vars, types);
+               runup_texts, wall_texts, peaks, peak_window, vars, types);
   });
 }

@@ -95,7 +95,8 @@ TypeMask parse_types(const std::string& text) {
 void check_options(const MeasureOptions& o) {
   const SourceLocation cli{"command line", 0, ""};
   if (!o.bodies_plot.empty()) check_parent_folder(o.bodies_plot, "--bodies-plot");
-  const bool series = !o.points.empty() || !o.swl.empty() || !o.maxz.empty() || !o.flow.empty();
+  const bool series =
+      !o.points.empty() || !o.swl.empty() || !o.maxz.empty() || !o.flow.empty() || !o.runup.empty();
   const bool measures = series || !o.grid.empty();
   if (!o.grid.empty() && o.grid_out.empty())
     throw InputError({"--grid", 0, ""}, "the grid's files need a folder",
@@ -146,12 +147,14 @@ void check_options(const MeasureOptions& o) {
   std::set<std::string> names;
   const auto unique = [&](const std::string& option, const std::string& name) {
     if (!names.insert(name).second)
-      throw InputError({option + " " + name, 0, ""}, "the name is used twice",
-                       "give each line, column and section (--swl, --maxz, --flow) its own name");
+      throw InputError(
+          {option + " " + name, 0, ""}, "the name is used twice",
+          "give each line, column and section (--swl, --maxz, --runup, --flow) its own name");
   };
   for (const SwlSpec& s : o.swl) unique("--swl", s.name);
   for (const MaxzSpec& s : o.maxz) unique("--maxz", s.name);
   for (const FlowSpec& s : o.flow) unique("--flow", s.name);
+  for (const RunupSpec& s : o.runup) unique("--runup", s.name);
   if (!o.csv.empty()) check_parent_folder(o.csv, "--csv");
   if (!o.plot.empty()) check_parent_folder(o.plot, "--plot");
   if (!o.vtk_dir.empty()) {

@@ -38,12 +38,13 @@ struct MeasureOptions {
   double kclimit = 0.5;
   TypeMask types = kFluidTypes;
   std::vector<SwlSpec> swl;
-  std::vector<MaxzSpec> maxz;  ///< --maxz columns
-  std::vector<FlowSpec> flow;  ///< --flow sections
-  std::string grid;            ///< --grid's text ("" for none), parsed once the dimension is known
-  std::string grid_out;        ///< --grid-out folder
-  double iso_level = -1;       ///< --isosurface's kernel sum (< 0: none)
-  double swl_coef = 0;         ///< mass limit / m_fluid; 0: 0.5 in 3D, 0.4 in 2D
+  std::vector<MaxzSpec> maxz;    ///< --maxz columns
+  std::vector<FlowSpec> flow;    ///< --flow sections
+  std::vector<RunupSpec> runup;  ///< --runup lines
+  std::string grid;       ///< --grid's text ("" for none), parsed once the dimension is known
+  std::string grid_out;   ///< --grid-out folder
+  double iso_level = -1;  ///< --isosurface's kernel sum (< 0: none)
+  double swl_coef = 0;    ///< mass limit / m_fluid; 0: 0.5 in 3D, 0.4 in 2D
   std::optional<long> first, last;
   std::string csv;            ///< "" for none
   std::string vtk_dir;        ///< "" for none

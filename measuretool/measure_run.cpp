@@ -66,6 +66,8 @@ PartMeasure measure_one(long index, const ParticleArrays& a, const ParticleFileH
   for (const MaxzSpec& c : series.maxz)
     m.maxz.push_back(column_max_z(a.pos, a.type, c.column, h.dim));
   for (const FlowSpec& f : series.flow) m.beyond.push_back(count_beyond(a.pos, a.type, f.section));
+  for (const RunupSpec& r : series.runup)
+    m.runup.push_back(runup_along(a.pos, a.type, r.line, h.dim));
   return m;
 }
 
@@ -84,6 +86,11 @@ MeasureSeries measure_parts(const std::vector<PartFile>& parts, const MeasureOpt
   series.maxz = o.maxz;
   for (MaxzSpec& c : series.maxz)
     if (c.column.dist_limit <= 0) c.column.dist_limit = head.dp;
+  series.runup = o.runup;
+  for (RunupSpec& r : series.runup) {
+    if (r.line.dist_limit <= 0) r.line.dist_limit = head.dp;
+    if (head.dim == 2) r.line.point0.y = r.line.point2.y = 0;
+  }
   series.flow = o.flow;
   if (head.dim == 2)
     for (FlowSpec& f : series.flow) {

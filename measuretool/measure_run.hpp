@@ -21,6 +21,7 @@ struct PartMeasure {
   std::vector<SurfacePoint> surfaces;  ///< one per --swl line
   std::vector<double> maxz;            ///< one per --maxz column: the top, -inf when dry
   std::vector<std::uint64_t> beyond;   ///< one per --flow section: fluid particles beyond
+  std::vector<double> runup;           ///< one per --runup line: how far up it, -inf when dry
 };
 
 /// The whole series, parts in index order.
@@ -33,6 +34,7 @@ struct MeasureSeries {
   std::vector<SwlSpec> swl;    ///< with their steps resolved
   std::vector<MaxzSpec> maxz;  ///< with their distances resolved
   std::vector<FlowSpec> flow;
+  std::vector<RunupSpec> runup;    ///< with their distances resolved
   double fluid_volume = 0;         ///< one fluid particle's m / rho0 [m^3, m^2 in 2D]
   std::vector<Vec3> probe_points;  ///< the points and every sample point of the lines
   /// Per point: in how many parts it was more than 2h outside the box of all particles.

@@ -285,6 +285,32 @@ MaxzSpec parse_maxz(const std::string& text) {
   return spec;
 }
 
+RunupSpec parse_runup(const std::string& text) {
+  const SourceLocation where{"--runup '" + text + "'", 0, ""};
+  const std::string fix =
+      "give it as NAME=x0,y0,z0:x1,y1,z1[:distlimit], a line up the slope from below the still "
+      "water level, and the distance from it (default dp), e.g. --runup r=3.2,0,0.1:4,0,0.5:0.03";
+  auto [name, parts] = named_parts(text, "--runup", fix);
+  RunupSpec spec;
+  spec.name = name;
+  if (parts.size() != 2 && parts.size() != 3) {
+    throw InputError(
+        where,
+        "expected 2 or 3 parts after '=' separated by ':', found " + std::to_string(parts.size()),
+        fix);
+  }
+  spec.line.point0 = parse_point(parts[0], "--runup " + spec.name);
+  spec.line.point2 = parse_point(parts[1], "--runup " + spec.name);
+  if (spec.line.point0 == spec.line.point2)
+    throw InputError(where, "both ends are the same point", fix);
+  if (parts.size() == 3) {
+    const std::string d = trim(parts[2]);
+    if (!to_double(d, spec.line.dist_limit) || !(spec.line.dist_limit > 0))
+      throw InputError(where, "the distance '" + d + "' is not a positive number", fix);
+  }
+  return spec;
+}
+
 FlowSpec parse_flow(const std::string& text) {
   const SourceLocation where{"--flow '" + text + "'", 0, ""};
   const std::string fix =

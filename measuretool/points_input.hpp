@@ -43,6 +43,16 @@ struct MaxzSpec {
   MaxzColumn column;  ///< dist_limit 0: dp (the caller resolves it)
 };
 
+/// --runup: how far up a line along a slope the water reaches.
+struct RunupSpec {
+  std::string name;
+  RunupLine line;  ///< dist_limit 0: dp (the caller resolves it)
+};
+
+/// "NAME=x0,y0,z0:x1,y1,z1[:distlimit]" (--runup): the line from below the still level up the
+/// slope, particles within distlimit (default dp) of it. Throws InputError.
+RunupSpec parse_runup(const std::string& text);
+
 /// --flow: the fluid beyond a section (its normal of unit length).
 struct FlowSpec {
   std::string name;

@@ -28,6 +28,23 @@ struct MaxzColumn {
 double column_max_z(std::span<const double> pos, std::span<const std::uint8_t> type,
                     const MaxzColumn& c, int dim);
 
+/// A line up a slope, from point0 (in the water, below the still level) to point2 (above the
+/// highest run-up); fluid particles within `dist_limit` of it count.
+struct RunupLine {
+  Vec3 point0, point2;
+  double dist_limit = 0;
+};
+
+/// How far up the line the water reaches: the largest s = (x - point0) . u over the fluid
+/// particles whose distance from the line is at most dist_limit and whose s lies in [0, L]
+/// (u the unit vector from point0 to point2, L the line's length); -infinity when none. In 2D
+/// the distance is in the x-z plane.
+double runup_along(std::span<const double> pos, std::span<const std::uint8_t> type,
+                   const RunupLine& line, int dim);
+
+/// The point of the line at distance s from point0 (point0 when s is not finite: dry).
+Vec3 runup_point(const RunupLine& line, double s);
+
 /// A section: the plane through `point` with normal `normal` (any length); its far side is
 /// where (x - point) . normal > 0. In 2D the plane is a line in the x-z plane (normal.y 0).
 struct FlowSection {

@@ -110,6 +110,22 @@ std::vector<int> read_mk_list(const XmlDoc& doc, const XmlElement* e, const std:
   return out;
 }
 
+/// <distlimit value|coefdp|coefh> of a maxz or runup gauge (default dp).
+double read_dist_limit(const XmlDoc& doc, const XmlElement* e, double dp, double h) {
+  const XmlElement* c = optional_child(doc, e, "distlimit");
+  if (!c) return dp;
+  check_attributes(doc, c, {"value", "coefdp", "coefh"});
+  const int given = has_attr(c, "value") + has_attr(c, "coefdp") + has_attr(c, "coefh");
+  if (given != 1)
+    doc.fail(c, "<distlimit> needs exactly one of value (m), coefdp (times dp) and coefh (times h)",
+             "e.g. <distlimit coefdp=\"1\"/>");
+  const double d = has_attr(c, "value")    ? attr_double(doc, c, "value")
+                   : has_attr(c, "coefdp") ? dp * attr_double(doc, c, "coefdp")
+                                           : h * attr_double(doc, c, "coefh");
+  if (!(d > 0)) doc.fail(c, "the distance limit must be positive", "dp is usual");
+  return d;
+}
+
 /// One sample point's result as it travels to rank 0.
 struct Sampled {
   std::uint64_t gauge = 0, point = 0;
@@ -139,10 +155,11 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
     if (kind == "mesh")
       doc.fail(e, "the gauge type <" + kind + "> is not supported yet",
                "use swl, maxz, velocity, flow or force gauges (measuretool --grid for a grid)");
-    if (kind != "swl" && kind != "velocity" && kind != "force" && kind != "maxz" && kind != "flow")
+    if (kind != "swl" && kind != "velocity" && kind != "force" && kind != "maxz" &&
+        kind != "flow" && kind != "runup")
       doc.fail(e, "<" + kind + "> is not a gauge type",
-               "use <swl>, <maxz>, <velocity>, <flow> or <force> (or <default> for the common "
-               "timing)");
+               "use <swl>, <maxz>, <runup>, <velocity>, <flow> or <force> (or <default> for the "
+               "common timing)");
     check_attributes(doc, e, {"name"});
     g.name = attr_string(doc, e, "name");
     if (!safe_name(g.name))
@@ -160,6 +177,20 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
           doc.fail(c, std::string("<") + c->Name() + "> is not part of a velocity gauge",
                    "give <point x y z/> and timing elements");
       g.point = attr_vec3(doc, required_child(doc, e, "point"));
+    } else if (kind == "runup") {
+      g.kind = GaugeDef::Kind::kRunup;
+      for (const XmlElement* c : active_children(e)) {
+        const std::string n = c->Name();
+        if (!timing.count(n) && n != "point0" && n != "point2" && n != "distlimit")
+          doc.fail(c, "<" + n + "> is not part of a runup gauge",
+                   "give point0, point2, distlimit and timing elements");
+      }
+      g.point0 = attr_vec3(doc, required_child(doc, e, "point0"));
+      g.point2 = attr_vec3(doc, required_child(doc, e, "point2"));
+      if (dim == 2) g.point0.y = g.point2.y = 0;
+      if (!(norm(g.point2 - g.point0) > 0))
+        doc.fail(e, "point0 and point2 are the same point", "give the line up the slope");
+      g.dist_limit = read_dist_limit(doc, e, dp, h);
     } else if (kind == "maxz") {
       g.kind = GaugeDef::Kind::kMaxz;
       for (const XmlElement* c : active_children(e)) {
@@ -174,20 +205,7 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
       g.height = attr_double(doc, height, "value");
       if (!(g.height > 0))
         doc.fail(height, "the column's height must be positive", "give it in metres");
-      g.dist_limit = dp;
-      if (const XmlElement* c = optional_child(doc, e, "distlimit")) {
-        check_attributes(doc, c, {"value", "coefdp", "coefh"});
-        const int given = has_attr(c, "value") + has_attr(c, "coefdp") + has_attr(c, "coefh");
-        if (given != 1)
-          doc.fail(c,
-                   "<distlimit> needs exactly one of value (m), coefdp (times dp) and coefh "
-                   "(times h)",
-                   "e.g. <distlimit coefdp=\"1\"/>");
-        g.dist_limit = has_attr(c, "value")    ? attr_double(doc, c, "value")
-                       : has_attr(c, "coefdp") ? dp * attr_double(doc, c, "coefdp")
-                                               : h * attr_double(doc, c, "coefh");
-        if (!(g.dist_limit > 0)) doc.fail(c, "the distance limit must be positive", "dp is usual");
-      }
+      g.dist_limit = read_dist_limit(doc, e, dp, h);
     } else if (kind == "flow") {
       g.kind = GaugeDef::Kind::kFlow;
       for (const XmlElement* c : active_children(e)) {
@@ -276,7 +294,7 @@ GaugeSet::GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings,
     if (g.def.kind == GaugeDef::Kind::kVelocity) {
       g.points = {g.def.point};
     } else if (g.def.kind == GaugeDef::Kind::kForce || g.def.kind == GaugeDef::Kind::kMaxz ||
-               g.def.kind == GaugeDef::Kind::kFlow) {
+               g.def.kind == GaugeDef::Kind::kFlow || g.def.kind == GaugeDef::Kind::kRunup) {
       // no points: the particles themselves
     } else {
       g.points = surface_line_points({g.def.point0, g.def.point2, g.def.point_step});
@@ -316,6 +334,7 @@ std::vector<std::vector<std::uint16_t>> GaugeSet::force_targets() const {
 std::string GaugeSet::header(const GaugeDef& g, int dim) {
   if (g.kind == GaugeDef::Kind::kVelocity) return "time [s],velx [m/s],vely [m/s],velz [m/s]";
   if (g.kind == GaugeDef::Kind::kMaxz) return "time [s],zmax [m]";
+  if (g.kind == GaugeDef::Kind::kRunup) return "time [s],x [m],y [m],z [m]";
   if (g.kind == GaugeDef::Kind::kFlow)
     return dim == 2 ? "time [s],beyond [m^2],crossed [m^2],discharge [m^2/s]"
                     : "time [s],beyond [m^3],crossed [m^3],discharge [m^3/s]";
@@ -342,7 +361,8 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
       targets.push_back({g.def.mk, g.def.moment_point});
       force_gauges.push_back(k);
     }
-    if (g.def.kind == GaugeDef::Kind::kMaxz || g.def.kind == GaugeDef::Kind::kFlow) {
+    if (g.def.kind == GaugeDef::Kind::kMaxz || g.def.kind == GaugeDef::Kind::kFlow ||
+        g.def.kind == GaugeDef::Kind::kRunup) {
       particle_gauges.push_back(k);
       continue;
     }
@@ -389,6 +409,8 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
       const GaugeDef& g = gauges_[particle_gauges[q]].def;
       if (g.kind == GaugeDef::Kind::kMaxz)
         top[q] = column_max_z(pos, type, {g.point0, g.height, g.dist_limit}, settings_.dim);
+      else if (g.kind == GaugeDef::Kind::kRunup)
+        top[q] = runup_along(pos, type, {g.point0, g.point2, g.dist_limit}, settings_.dim);
       else
         beyond[q] = count_beyond(pos, type, {g.point, g.normal});
     }
@@ -431,6 +453,9 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
     if (g.def.kind == GaugeDef::Kind::kMaxz) {
       const double z = top[measured];
       row += "," + number(std::isfinite(z) ? z : g.def.point0.z);
+    } else if (g.def.kind == GaugeDef::Kind::kRunup) {
+      const Vec3 tip = runup_point({g.def.point0, g.def.point2, g.def.dist_limit}, top[measured]);
+      row += "," + number(tip.x) + "," + number(tip.y) + "," + number(tip.z);
     } else if (g.def.kind == GaugeDef::Kind::kFlow) {
       const double volume =
           static_cast<double>(beyond[measured]) * (masses_[3] / settings_.eos.rho0);

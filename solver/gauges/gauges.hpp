@@ -2,8 +2,9 @@
 // Run-time gauges (the <special><gauges> section of the case, DualSPHysics's format): swl
 // (the free surface along a line: a water level or a front) and velocity (at a point),
 // computed during the run with the interpolation of measuretool (libsph/sampling); maxz (the
-// highest fluid particle near a vertical line) and flow (the fluid beyond a section: overtopping
-// and discharge), from the particles themselves (libsph/sampling/particle_measures.hpp, as
+// highest fluid particle near a vertical line), runup (how far up a line along a slope the water
+// reaches) and flow (the fluid beyond a section: overtopping and discharge), from the particles
+// themselves (libsph/sampling/particle_measures.hpp, as
 // measuretool's --maxz and --flow); and force (the fluid's force and moment on boundary mk,
 // solver/gauges/wall_loads.hpp, the numbers computeforces gives on the parts); each written to
 // RUNDIR/gauges/NAME.csv.
@@ -44,7 +45,7 @@ struct GaugeTiming {
 };
 
 struct GaugeDef {
-  enum class Kind { kSwl, kVelocity, kForce, kMaxz, kFlow } kind = Kind::kVelocity;
+  enum class Kind { kSwl, kVelocity, kForce, kMaxz, kFlow, kRunup } kind = Kind::kVelocity;
   std::string name;
   GaugeTiming timing;
   Vec3 point;                     ///< velocity

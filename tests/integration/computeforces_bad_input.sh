@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# computeforces, and the force, maxz and flow gauges, on bad input: one "error:" line naming the
+# computeforces, and the force, maxz, runup and flow gauges, on bad input: one "error:" line naming the
 # file, line or option and what to do, exit code 2 (bad input) or 3 (file error), and no CSV
 # under its final name.
 #   computeforces_bad_input.sh GENCASE SOLVER COMPUTEFORCES CASE_DEF.xml OUTDIR
@@ -78,6 +78,8 @@ d=$(gauge flownormal '<flow name="q"><point x="0.5" y="0" z="0"/><normal x="0" y
 expect 2 "case.xml:[0-9]+ <normal>: the section's normal is zero in the x-z plane" "$solver" "$d" -q --tmax 0.01
 d=$(gauge flownopoint '<flow name="q"><normal x="1" y="0" z="0"/></flow>')
 expect 2 "case.xml:[0-9]+ <flow>: missing <point>" "$solver" "$d" -q --tmax 0.01
+d=$(gauge runupsame '<runup name="r"><point0 x="0.5" y="0" z="0"/><point2 x="0.5" y="0" z="0"/></runup>')
+expect 2 "case.xml:[0-9]+ <runup>: point0 and point2 are the same point" "$solver" "$d" -q --tmax 0.01
 d=$(gauge mesh '<mesh name="g"/>')
 expect 2 "case.xml:[0-9]+ <mesh>: the gauge type <mesh> is not supported yet" "$solver" "$d" -q --tmax 0.01
 exit $fail

@@ -54,6 +54,7 @@ expect 2 "error: --point '0.5,0': expected x,y,z" "$dir/run" --point 0.5,0 "${cs
 expect 2 "error: --swl 'level=0.5,0,0.1': expected 2 or 3 parts" "$dir/run" --swl level=0.5,0,0.1 "${csv[@]}"
 expect 2 "error: --maxz 'top=0.5,0,0:-1': the height '-1' is not a positive number" "$dir/run" --maxz top=0.5,0,0:-1 "${csv[@]}"
 expect 2 "error: --maxz '=0.5,0,0:1': missing 'NAME='" "$dir/run" --maxz =0.5,0,0:1 "${csv[@]}"
+expect 2 "error: --runup 'r=0.5,0,0:0.5,0,0': both ends are the same point" "$dir/run" --runup r=0.5,0,0:0.5,0,0 "${csv[@]}"
 expect 2 "error: --flow 'q=0.5,0,0': expected 2 parts" "$dir/run" --flow q=0.5,0,0 "${csv[@]}"
 expect 2 "error: --flow 'q=0.5,0,0:0,0,0': the normal is zero" "$dir/run" --flow q=0.5,0,0:0,0,0 "${csv[@]}"
 expect 2 "error: --flow q: the normal has no component in the x-z plane" "$dir/run" --flow q=0.5,0,0:0,1,0 "${csv[@]}"

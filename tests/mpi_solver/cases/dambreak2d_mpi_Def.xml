@@ -71,6 +71,11 @@
                     <point x="0.65" y="0" z="0" />
                     <normal x="1" y="0" z="0" />
                 </flow>
+                <runup name="tip">
+                    <point0 x="0.3" y="0" z="0.05" />
+                    <point2 x="2.3" y="0" z="0.05" />
+                    <distlimit coefdp="1.5" />
+                </runup>
             </gauges>
         </special>
         <parameters>

@@ -1,5 +1,5 @@
-// The particle measures (libsph/sampling/particle_measures.hpp): the top of a column and the
-// fluid beyond a section, on particles placed by hand.
+// The particle measures (libsph/sampling/particle_measures.hpp): the top of a column, the
+// run-up along a line and the fluid beyond a section, on particles placed by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,6 +39,25 @@ TEST(ColumnMaxZ, TheHighestFluidParticleWithinTheColumn) {
   // A dry column.
   const MaxzColumn dry{{3.0, 0, 0}, 1.0, 0.02};
   EXPECT_EQ(column_max_z(p.pos, p.type, dry, 2), -INFINITY);
+}
+
+TEST(RunupAlong, HowFarUpTheLineTheWaterReaches) {
+  // A 1:2 slope from (0, 0, 0) to (2, 0, 1): its unit vector (2, 0, 1) / sqrt 5.
+  Particles p;
+  p.add(0.4, 0, 0.22);         // 0.02 above the line: in, lower down
+  p.add(1.0, 0, 0.5 + 0.01);   // 0.01 above the line at x = 1: in
+  p.add(1.2, 0, 0.6 + 0.2);    // far above it: out
+  p.add(1.6, 0, 0.8, kFixed);  // a wall particle: never
+  const RunupLine line{{0, 0, 0}, {2, 0, 1}, 0.03};
+  const double s = runup_along(p.pos, p.type, line, 2);
+  // The particle at x = 1 projects to s = (2 + 0.51) / sqrt 5.
+  EXPECT_NEAR(s, 2.51 / std::sqrt(5.0), 1e-12);
+  const Vec3 tip = runup_point(line, s);
+  EXPECT_NEAR(tip.z, 0.502, 1e-12);  // the tip on the line: z = s / sqrt 5
+  // Dry: the line's foot.
+  const RunupLine dry{{5, 0, 0}, {6, 0, 0.5}, 0.03};
+  EXPECT_EQ(runup_along(p.pos, p.type, dry, 2), -INFINITY);
+  EXPECT_EQ(runup_point(dry, -INFINITY).x, 5);
 }
 
 TEST(CountBeyond, TheFluidOnTheSideTheNormalPointsTo) {
