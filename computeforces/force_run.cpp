@@ -11,7 +11,6 @@
 #include <vtkTypeUInt64Array.h>
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
 
 #include "case/case_reader.hpp"
@@ -24,6 +23,7 @@
 #include "solver/parallel/pass_executor.hpp"
 #include "solver/physics/interactor.hpp"
 #include "solver/physics/mdbc.hpp"
+#include "vtk/pvd_file.hpp"
 #include "vtk/vtp_writer.hpp"
 
 namespace sph::forces {
@@ -34,13 +34,6 @@ using solver::ParticleState;
 
 constexpr auto kFixed = static_cast<std::uint8_t>(ParticleType::kFixed);
 constexpr auto kFloating = static_cast<std::uint8_t>(ParticleType::kFloating);
-
-std::string number(double v) {
-  if (!std::isfinite(v)) return "nan";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string numbered(long index) {
   char name[64];
@@ -85,36 +78,6 @@ void write_particle_forces(const std::string& path, const ParticleState& s,
 
 }  // namespace
 
-std::vector<int> parse_mkbound(const std::string& text, int mkfluid_count) {
-  const int top = 65535 - mkfluid_count - 1;
-  const SourceLocation where{"--mkbound '" + text + "'", 0, ""};
-  const auto value = [&](const std::string& v) {
-    int x = -1;
-    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
-    if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size() || x < 0 || x > top)
-      throw InputError(where, "'" + v + "' is not a boundary mk (0 to " + std::to_string(top) + ")",
-                       "give comma-separated mkbound values and ranges such as 1,3-5");
-    return x;
-  };
-  std::vector<int> out;
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    std::size_t end = text.find(',', at);
-    if (end == std::string::npos) end = text.size();
-    const std::string item = text.substr(at, end - at);
-    const std::size_t dash = item.find('-', 1);
-    const int first = value(item.substr(0, dash));
-    const int last = dash == std::string::npos ? first : value(item.substr(dash + 1));
-    if (last < first)
-      throw InputError(where, "the range '" + item + "' runs backwards", "write it lowest first");
-    for (int m = first; m <= last; ++m) out.push_back(m);
-    at = end + 1;
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 ForceSeries compute_forces(const ForceOptions& o) {
   namespace fs = std::filesystem;
   if (o.threads > 0) omp_set_num_threads(o.threads);
@@ -143,7 +106,11 @@ ForceSeries compute_forces(const ForceOptions& o) {
                      "it during the run");
   ForceSeries series;
   series.dim = k.dim;
-  series.mkbound = parse_mkbound(o.mkbound, c.mkfluid_count);
+  const std::string problem =
+      solver::parse_mkbound_list(o.mkbound, c.mkfluid_count, series.mkbound);
+  if (!problem.empty())
+    throw InputError({"--mkbound '" + o.mkbound + "'", 0, ""}, problem,
+                     "give comma-separated mkbound values and ranges, lowest first, such as 1,3-5");
   solver::LoadTarget target;
   for (int m : series.mkbound)
     target.mk.push_back(static_cast<std::uint16_t>(m + c.mkfluid_count + 1));
@@ -153,18 +120,9 @@ ForceSeries compute_forces(const ForceOptions& o) {
   // The solver's loop for the case; the targets' particles get materials of their own,
   // accelerated, with the masses the run gives them (a floating body's masspart).
   std::unique_ptr<solver::Interactor> interactor = solver::make_interactor(c, k);
-  MaterialTable& table = interactor->materials();
-  table = MaterialTable::standard(k.massfluid, k.massbound, k.rho0, k.b, k.gamma);
+  MaterialTable& table = interactor->materials();  // the standard materials
   const CellGrid grid = solver::interaction_grid(c, k);
-  solver::MdbcSettings ms;
-  ms.dim = k.dim;
-  ms.cubic = p.kernel == 1;
-  ms.h = k.h;
-  ms.rho0 = k.rho0;
-  ms.mass_fluid = k.massfluid;
-  ms.threshold = p.mdbc_threshold;
-  ms.dp = header.dp;
-  ms.slip_mode = p.slip_mode;
+  const solver::MdbcSettings ms = solver::MdbcSettings::of(c, k, header.dp);
   // mDBC: the fixed walls' normals, by id, from initial.h5 (they do not move).
   std::vector<float> normal_of_id;
   if (mdbc) {
@@ -192,12 +150,17 @@ ForceSeries compute_forces(const ForceOptions& o) {
     ParticleFileHeader h;
     ParticleState s = solver::state_from_arrays(read_particle_file(part.path, &h));
     if (!materials_set) {
-      // Each target mk's particle type, from the first part.
+      // Each target mk's particle type, from the first part; every one must have particles.
       for (std::uint16_t mk : target.mk) {
         int type = -1;
         for (std::size_t r = 0; r < s.owned && type < 0; ++r)
           if (s.mk[r] == mk) type = s.type[r];
-        if (type < 0) continue;
+        if (type < 0)
+          throw InputError({"--mkbound '" + o.mkbound + "'", 0, ""},
+                           "no particle of " + part.path + " has mkbound " +
+                               std::to_string(mk - c.mkfluid_count - 1),
+                           "name the mkbound of a wall, a moving body or a floating body of the "
+                           "case");
         solver::Material m = table[static_cast<std::size_t>(type)];
         m.name += " mk " + std::to_string(mk);
         if (type == kFloating)
@@ -206,17 +169,6 @@ ForceSeries compute_forces(const ForceOptions& o) {
         m.accelerated = true;
         table.assign_mk(mk, table.add(m));
       }
-      std::vector<int> missing;
-      for (int m : series.mkbound) {
-        const auto mk = static_cast<std::uint16_t>(m + c.mkfluid_count + 1);
-        if (std::none_of(s.mk.begin(), s.mk.end(), [&](std::uint16_t x) { return x == mk; }))
-          missing.push_back(m);
-      }
-      if (!missing.empty())
-        throw InputError(
-            {"--mkbound '" + o.mkbound + "'", 0, ""},
-            "no particle of " + part.path + " has mkbound " + std::to_string(missing.front()),
-            "name the mkbound of a wall, a moving body or a floating body of the case");
       materials_set = true;
     }
     table.assign(s);
@@ -255,14 +207,9 @@ ForceSeries compute_forces(const ForceOptions& o) {
                             rows);
   }
   if (!o.vtk_dir.empty()) {
-    std::string xml =
-        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  "
-        "<Collection>\n";
-    for (const ForceRow& r : series.rows)
-      xml +=
-          "    <DataSet timestep=\"" + number(r.time) + "\" file=\"" + numbered(r.part) + "\"/>\n";
-    xml += "  </Collection>\n</VTKFile>\n";
-    write_file_atomically((fs::path(o.vtk_dir) / "forces.pvd").string(), xml);
+    std::vector<PvdEntry> entries;
+    for (const ForceRow& r : series.rows) entries.push_back({numbered(r.part), r.time});
+    write_file_atomically((fs::path(o.vtk_dir) / "forces.pvd").string(), pvd_text(entries));
   }
   return series;
 }
@@ -271,13 +218,7 @@ std::string force_csv(const ForceSeries& s) {
   solver::GaugeDef g;
   g.kind = solver::GaugeDef::Kind::kForce;
   std::string text = solver::GaugeSet::header(g, s.dim) + "\n";
-  for (const ForceRow& r : s.rows) {
-    text += number(r.time);
-    const solver::WallLoad& w = r.load;
-    for (double v : {w.force.x, w.force.y, w.force.z, w.moment.x, w.moment.y, w.moment.z})
-      text += "," + number(v);
-    text += "\n";
-  }
+  for (const ForceRow& r : s.rows) text += solver::force_gauge_row(r.time, r.load) + "\n";
   return text;
 }
 

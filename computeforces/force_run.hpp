@@ -42,9 +42,6 @@ struct ForceSeries {
   std::vector<ForceRow> rows;
 };
 
-/// Parses a mkbound list ("1,3-5"): InputError naming --mkbound and the bad item.
-std::vector<int> parse_mkbound(const std::string& text, int mkfluid_count);
-
 /// The loads over the selected parts; with o.vtk_dir, each part's target particles with their
 /// force m_a a_a (and pressure, mk, id) as DIR/forces_NNNN.vtp, the series as DIR/forces.pvd.
 /// Throws InputError (bad mk, a case it cannot compute) or IoError (missing files).

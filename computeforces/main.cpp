@@ -32,18 +32,8 @@ int run(ForceOptions& o, const std::string& point) {
   }
   if (!o.vtk_dir.empty()) wrote.push_back(o.vtk_dir + "/forces_NNNN.vtp, forces.pvd");
   if (!o.plot.empty()) {
-    std::string csv = o.csv;
-    if (csv.empty()) {  // the plot reads a CSV: a temporary one
-      csv = sph::temporary_path_for(o.plot + ".csv");
-      sph::write_file_atomically(csv, text);
-    }
-    try {
-      sph::measure::plot_series(csv, o.plot);
-    } catch (...) {
-      if (o.csv.empty()) sph::discard_temporary(csv);
-      throw;
-    }
-    if (o.csv.empty()) sph::discard_temporary(csv);
+    sph::measure::plot_series_text(
+        o.csv, [&] { return text; }, o.plot);
     wrote.push_back(o.plot);
   }
   if (!o.quiet) {

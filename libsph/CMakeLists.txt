@@ -40,6 +40,6 @@ set_source_files_properties(sampling/point_sampler.cpp sampling/free_surface.cpp
                             sampling/particle_measures.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 
 # VTK XML output (vtp_writer), for the tools that write VTK.
-add_library(sph_vtk vtk/vtp_writer.cpp)
+add_library(sph_vtk vtk/vtp_writer.cpp vtk/pvd_file.cpp)
 target_link_libraries(sph_vtk PUBLIC sph VTK::CommonCore VTK::CommonDataModel VTK::IOXML PRIVATE breakwater_options)
 add_library(Breakwater::sph_vtk ALIAS sph_vtk)

@@ -1,7 +1,6 @@
 #include "measuretool/grid_output.hpp"
 
 #include <hdf5.h>
-#include <unistd.h>
 #include <vtkDoubleArray.h>
 #include <vtkFlyingEdges2D.h>
 #include <vtkFlyingEdges3D.h>
@@ -13,18 +12,18 @@
 #include <vtkXMLImageDataWriter.h>
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <system_error>
 
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_util.hpp"
 #include "io/particle_file.hpp"
+#include "measuretool/points_input.hpp"
 #include "sampling/point_sampler.hpp"
+#include "vtk/pvd_file.hpp"
 #include "vtk/vtp_writer.hpp"
 
 namespace sph::measure {
@@ -34,29 +33,6 @@ std::string numbered(const std::string& stem, long index, const char* ext) {
   char name[64];
   std::snprintf(name, sizeof name, "%s_%04ld.%s", stem.c_str(), index, ext);
   return name;
-}
-
-std::string exact(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-/// Three comma-separated numbers.
-Vec3 three(const std::string& text, const SourceLocation& where, const std::string& fix) {
-  Vec3 v;
-  std::size_t at = 0;
-  for (int a = 0; a < 3; ++a) {
-    const std::size_t end = a < 2 ? text.find(',', at) : text.size();
-    if (end == std::string::npos) throw InputError(where, "expected x,y,z", fix);
-    const std::string item = text.substr(at, end - at);
-    char* stop = nullptr;
-    v[a] = std::strtod(item.c_str(), &stop);
-    if (item.empty() || *stop != '\0' || !std::isfinite(v[a]))
-      throw InputError(where, "'" + item + "' is not a number", fix);
-    at = end + 1;
-  }
-  return v;
 }
 
 void write_vti(const std::string& path, vtkImageData* image) {
@@ -122,17 +98,6 @@ void write_h5(const std::string& path, const GridSpec& g, double time,
   commit_temporary(temporary, path);
 }
 
-void write_pvd(const std::string& path, const std::string& stem, const char* ext,
-               const std::vector<std::pair<long, double>>& parts) {
-  std::string xml =
-      "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n  <Collection>\n";
-  for (const auto& [index, time] : parts)
-    xml += "    <DataSet timestep=\"" + exact(time) + "\" file=\"" + numbered(stem, index, ext) +
-           "\"/>\n";
-  xml += "  </Collection>\n</VTKFile>\n";
-  write_file_atomically(path, xml);
-}
-
 }  // namespace
 
 GridSpec parse_grid(const std::string& text, int dim) {
@@ -144,8 +109,8 @@ GridSpec parse_grid(const std::string& text, int dim) {
   const std::size_t c2 = c1 == std::string::npos ? c1 : text.find(':', c1 + 1);
   if (c2 == std::string::npos || text.find(':', c2 + 1) != std::string::npos)
     throw InputError(where, "expected three parts separated by ':'", fix);
-  const Vec3 lo = three(text.substr(0, c1), where, fix);
-  const Vec3 hi = three(text.substr(c1 + 1, c2 - c1 - 1), where, fix);
+  const Vec3 lo = parse_point(text.substr(0, c1), "--grid");
+  const Vec3 hi = parse_point(text.substr(c1 + 1, c2 - c1 - 1), "--grid");
   const std::string step = text.substr(c2 + 1);
   char* stop = nullptr;
   GridSpec g;
@@ -174,7 +139,7 @@ std::uint64_t grid_bytes(const GridSpec& g) {
 
 void check_grid_memory(const GridSpec& g, std::uint64_t available, const std::string& text) {
   const std::uint64_t need = grid_bytes(g);
-  if (need <= available) return;
+  if (available == 0 || need <= available) return;
   char what[256];
   std::snprintf(
       what, sizeof what,
@@ -185,17 +150,6 @@ void check_grid_memory(const GridSpec& g, std::uint64_t available, const std::st
       need / 1073741824.0, available / 1073741824.0);
   throw InputError({"--grid '" + text + "'", 0, ""}, what,
                    "use a larger spacing or a smaller box (the points grow as 1/spacing^3 in 3D)");
-}
-
-std::uint64_t available_memory() {
-  std::ifstream in("/proc/meminfo");
-  std::string key;
-  std::uint64_t kb = 0;
-  std::string unit;
-  while (in >> key >> kb >> unit)
-    if (key == "MemAvailable:") return kb * 1024;
-  const long pages = ::sysconf(_SC_PHYS_PAGES), size = ::sysconf(_SC_PAGE_SIZE);
-  return pages > 0 && size > 0 ? static_cast<std::uint64_t>(pages) * size : ~0ull;
 }
 
 std::size_t write_grid_series(const std::vector<PartFile>& parts, const MeasureOptions& o,
@@ -213,7 +167,7 @@ std::size_t write_grid_series(const std::vector<PartFile>& parts, const MeasureO
         points.push_back(
             g.lo + Vec3{static_cast<double>(i), static_cast<double>(j), static_cast<double>(k)} *
                        g.spacing);
-  std::vector<std::pair<long, double>> written;
+  std::vector<PvdEntry> grids, surfaces;
   for (const PartFile& part : parts) {
     ParticleFileHeader h;
     const ParticleArrays a = read_particle_file(part.path, &h);
@@ -290,11 +244,12 @@ std::size_t write_grid_series(const std::vector<PartFile>& parts, const MeasureO
       write_vtp_atomically((fs::path(dir) / numbered("surface", part.index, "vtp")).string(),
                            surface);
     }
-    written.emplace_back(part.index, h.time);
+    grids.push_back({numbered("grid", part.index, "vti"), h.time});
+    surfaces.push_back({numbered("surface", part.index, "vtp"), h.time});
   }
-  write_pvd((fs::path(dir) / "grid.pvd").string(), "grid", "vti", written);
-  if (iso) write_pvd((fs::path(dir) / "surface.pvd").string(), "surface", "vtp", written);
-  return written.size();
+  write_file_atomically((fs::path(dir) / "grid.pvd").string(), pvd_text(grids));
+  if (iso) write_file_atomically((fs::path(dir) / "surface.pvd").string(), pvd_text(surfaces));
+  return grids.size();
 }
 
 }  // namespace sph::measure

@@ -35,12 +35,9 @@ GridSpec parse_grid(const std::string& text, int dim);
 std::uint64_t grid_bytes(const GridSpec& g);
 
 /// Refuses (InputError naming --grid, before anything is allocated) a grid that needs more
-/// than `available` bytes, saying how much it needs.
+/// than `available` bytes (core/memory.hpp's available_memory_bytes(); 0, unknown, checks
+/// nothing), saying how much it needs.
 void check_grid_memory(const GridSpec& g, std::uint64_t available, const std::string& text);
-
-/// The memory this machine has available now (MemAvailable of /proc/meminfo; the physical
-/// memory where that cannot be read).
-std::uint64_t available_memory();
 
 /// Samples each part on the grid and writes its files into `dir` (created); with `iso` the
 /// contour of the kernel sum at `iso_level` too. Each file under a temporary name renamed when

@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/memory.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/particle_file.hpp"
@@ -95,7 +96,7 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
   if (!o.grid.empty()) {
     const sph::ParticleFileHeader head = sph::read_particle_header(parts.front().path);
     const GridSpec g = parse_grid(o.grid, head.dim);
-    check_grid_memory(g, available_memory(), o.grid);
+    check_grid_memory(g, sph::available_memory_bytes(), o.grid);
     const std::size_t n = write_grid_series(parts, o, g, o.grid_out, o.iso_level > 0, o.iso_level);
     wrote.push_back(o.grid_out + "/ (" + std::to_string(n) + (n == 1 ? " part" : " parts") +
                     " on " + std::to_string(g.count[0]) + " x " + std::to_string(g.count[1]) +
@@ -123,18 +124,8 @@ int run(MeasureOptions& o, const std::vector<std::string>& point_files,
     wrote.push_back(o.vtk_dir + "/");
   }
   if (!o.plot.empty()) {
-    std::string csv = o.csv;
-    if (csv.empty()) {  // the plot reads a CSV: a temporary one
-      csv = sph::temporary_path_for(o.plot + ".csv");
-      sph::write_file_atomically(csv, series_csv(series, o));
-    }
-    try {
-      plot_series(csv, o.plot);
-    } catch (...) {
-      if (o.csv.empty()) sph::discard_temporary(csv);
-      throw;
-    }
-    if (o.csv.empty()) sph::discard_temporary(csv);
+    plot_series_text(
+        o.csv, [&] { return series_csv(series, o); }, o.plot);
     wrote.push_back(o.plot);
   }
   if (!o.quiet) {

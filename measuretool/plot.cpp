@@ -63,6 +63,23 @@ void plot_series(const std::string& csv, const std::string& png) {
   run_plot_script({csv}, png, "--plot");
 }
 
+void plot_series_text(const std::string& csv, const std::function<std::string()>& text,
+                      const std::string& png) {
+  if (!csv.empty()) {
+    plot_series(csv, png);
+    return;
+  }
+  const std::string temporary = temporary_path_for(png + ".csv");
+  write_file_atomically(temporary, text());
+  try {
+    plot_series(temporary, png);
+  } catch (...) {
+    discard_temporary(temporary);
+    throw;
+  }
+  discard_temporary(temporary);
+}
+
 void plot_bodies(const std::string& rundir, const std::string& png) {
   std::vector<std::string> inputs;
   for (const auto& [mk, path] : floating_series_files(rundir)) inputs.push_back(path);

@@ -1,6 +1,7 @@
 #pragma once
 // --plot: the series as a PNG, drawn by matplotlib in a /usr/bin/python3 subprocess.
 
+#include <functional>
 #include <string>
 
 namespace sph::measure {
@@ -12,6 +13,11 @@ inline constexpr const char* kPython = "/usr/bin/python3";
 /// plot succeeded), running measuretool/plot_series.py with kPython. Throws IoError when the
 /// interpreter is missing or the script fails (its own message is on stderr).
 void plot_series(const std::string& csv, const std::string& png);
+
+/// The same from `csv`, the file the series was written to, or when that is "" from a temporary
+/// CSV of `text()` beside the PNG, removed afterwards (measuretool --plot, computeforces --plot).
+void plot_series_text(const std::string& csv, const std::function<std::string()>& text,
+                      const std::string& png);
 
 /// Plots the floating bodies' series RUNDIR/floating/mkMK.csv (all of them, by mk) into `png`,
 /// as plot_series does. Throws InputError when the run has none.

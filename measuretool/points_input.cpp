@@ -204,10 +204,12 @@ std::vector<Vec3> parse_line(const std::string& text) {
 
 namespace {
 
-/// "NAME=a:b[:c]": the name (checked) and the parts after '='; `option` and `fix` for messages.
+/// "NAME=a:b[:c]": the name (checked) and the parts after '=', `least` to `most` of them;
+/// `option` and `fix` for messages.
 std::pair<std::string, std::vector<std::string>> named_parts(const std::string& text,
                                                              const std::string& option,
-                                                             const std::string& fix) {
+                                                             const std::string& fix,
+                                                             std::size_t least, std::size_t most) {
   const SourceLocation where{option + " '" + text + "'", 0, ""};
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError(where, "missing 'NAME='", fix);
@@ -226,7 +228,26 @@ std::pair<std::string, std::vector<std::string>> named_parts(const std::string& 
     if (colon == std::string::npos) break;
     from = colon + 1;
   }
+  if (parts.size() < least || parts.size() > most) {
+    const std::string expected = least == most
+                                     ? std::to_string(least)
+                                     : std::to_string(least) + " or " + std::to_string(most);
+    throw InputError(where,
+                     "expected " + expected + " parts after '=' separated by ':', found " +
+                         std::to_string(parts.size()),
+                     fix);
+  }
   return {name, parts};
+}
+
+/// A positive number, else InputError at `where` naming `what` ("the height").
+double positive(const std::string& part, const char* what, const SourceLocation& where,
+                const std::string& fix) {
+  const std::string v = trim(part);
+  double x = 0;
+  if (!to_double(v, x) || !(x > 0))
+    throw InputError(where, std::string(what) + " '" + v + "' is not a positive number", fix);
+  return x;
 }
 
 }  // namespace
@@ -236,26 +257,15 @@ SwlSpec parse_swl(const std::string& text) {
   const std::string fix =
       "give it as NAME=x0,y0,z0:x1,y1,z1[:step], walked from the first end (in the water for a "
       "level), e.g. --swl wg1=2.5,0,0:2.5,0,1:0.005";
-  auto [name, parts] = named_parts(text, "--swl", fix);
+  auto [name, parts] = named_parts(text, "--swl", fix, 2, 3);
   SwlSpec spec;
   spec.name = name;
-  if (parts.size() != 2 && parts.size() != 3) {
-    throw InputError(
-        where,
-        "expected 2 or 3 parts after '=' separated by ':', found " + std::to_string(parts.size()),
-        fix);
-  }
   spec.line.start = parse_point(parts[0], "--swl " + spec.name);
   spec.line.end = parse_point(parts[1], "--swl " + spec.name);
   if (spec.line.start == spec.line.end) {
     throw InputError(where, "both ends are the same point", fix);
   }
-  if (parts.size() == 3) {
-    const std::string step = trim(parts[2]);
-    if (!to_double(step, spec.line.step) || !(spec.line.step > 0)) {
-      throw InputError(where, "the step '" + step + "' is not a positive number", fix);
-    }
-  }
+  if (parts.size() == 3) spec.line.step = positive(parts[2], "the step", where, fix);
   return spec;
 }
 
@@ -264,24 +274,12 @@ MaxzSpec parse_maxz(const std::string& text) {
   const std::string fix =
       "give it as NAME=x,y,z:height[:distlimit], the column's foot, its height and the distance "
       "from its axis (default dp), e.g. --maxz crest=4.2,0,0.3:0.5:0.02";
-  auto [name, parts] = named_parts(text, "--maxz", fix);
+  auto [name, parts] = named_parts(text, "--maxz", fix, 2, 3);
   MaxzSpec spec;
   spec.name = name;
-  if (parts.size() != 2 && parts.size() != 3) {
-    throw InputError(
-        where,
-        "expected 2 or 3 parts after '=' separated by ':', found " + std::to_string(parts.size()),
-        fix);
-  }
   spec.column.point0 = parse_point(parts[0], "--maxz " + spec.name);
-  const std::string height = trim(parts[1]);
-  if (!to_double(height, spec.column.height) || !(spec.column.height > 0))
-    throw InputError(where, "the height '" + height + "' is not a positive number", fix);
-  if (parts.size() == 3) {
-    const std::string d = trim(parts[2]);
-    if (!to_double(d, spec.column.dist_limit) || !(spec.column.dist_limit > 0))
-      throw InputError(where, "the distance '" + d + "' is not a positive number", fix);
-  }
+  spec.column.height = positive(parts[1], "the height", where, fix);
+  if (parts.size() == 3) spec.column.dist_limit = positive(parts[2], "the distance", where, fix);
   return spec;
 }
 
@@ -290,24 +288,14 @@ RunupSpec parse_runup(const std::string& text) {
   const std::string fix =
       "give it as NAME=x0,y0,z0:x1,y1,z1[:distlimit], a line up the slope from below the still "
       "water level, and the distance from it (default dp), e.g. --runup r=3.2,0,0.1:4,0,0.5:0.03";
-  auto [name, parts] = named_parts(text, "--runup", fix);
+  auto [name, parts] = named_parts(text, "--runup", fix, 2, 3);
   RunupSpec spec;
   spec.name = name;
-  if (parts.size() != 2 && parts.size() != 3) {
-    throw InputError(
-        where,
-        "expected 2 or 3 parts after '=' separated by ':', found " + std::to_string(parts.size()),
-        fix);
-  }
   spec.line.point0 = parse_point(parts[0], "--runup " + spec.name);
   spec.line.point2 = parse_point(parts[1], "--runup " + spec.name);
   if (spec.line.point0 == spec.line.point2)
     throw InputError(where, "both ends are the same point", fix);
-  if (parts.size() == 3) {
-    const std::string d = trim(parts[2]);
-    if (!to_double(d, spec.line.dist_limit) || !(spec.line.dist_limit > 0))
-      throw InputError(where, "the distance '" + d + "' is not a positive number", fix);
-  }
+  if (parts.size() == 3) spec.line.dist_limit = positive(parts[2], "the distance", where, fix);
   return spec;
 }
 
@@ -316,14 +304,9 @@ FlowSpec parse_flow(const std::string& text) {
   const std::string fix =
       "give it as NAME=x,y,z:nx,ny,nz, a point of the section and the direction the flow is "
       "counted in, e.g. --flow crest=4,0,0.5:1,0,0";
-  auto [name, parts] = named_parts(text, "--flow", fix);
+  auto [name, parts] = named_parts(text, "--flow", fix, 2, 2);
   FlowSpec spec;
   spec.name = name;
-  if (parts.size() != 2) {
-    throw InputError(
-        where, "expected 2 parts after '=' separated by ':', found " + std::to_string(parts.size()),
-        fix);
-  }
   spec.section.point = parse_point(parts[0], "--flow " + spec.name);
   const Vec3 n = parse_point(parts[1], "--flow " + spec.name);
   if (!(norm(n) > 0)) throw InputError(where, "the normal is zero", fix);

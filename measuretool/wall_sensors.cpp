@@ -7,20 +7,11 @@
 #include <limits>
 
 #include "case/case_reader.hpp"
+#include "case/xml_doc.hpp"
 #include "core/error.hpp"
 #include "io/particle_file.hpp"
 
 namespace sph::measure {
-namespace {
-
-std::string exact(double v) {
-  if (!std::isfinite(v)) return "nan";
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-}  // namespace
 
 WallSpec parse_wall(const std::string& text) {
   const SourceLocation where{"--wall '" + text + "'", 0, ""};
@@ -105,9 +96,10 @@ std::string peaks_csv(const MeasureSeries& s, const std::vector<Vec3>& points, d
       if (count > 0 && sum / count > fpeak) fpeak = sum / count, fat = t;
     }
     const Vec3& x = points[p];
-    out += "p" + std::to_string(p) + "," + exact(x.x) + "," + exact(x.y) + "," + exact(x.z) + "," +
-           exact(std::isfinite(peak) ? peak : NAN) + "," + exact(at) + "," +
-           exact(std::isfinite(fpeak) ? fpeak : NAN) + "," + exact(fat) + "\n";
+    out += "p" + std::to_string(p) + "," + format_double(x.x) + "," + format_double(x.y) + "," +
+           format_double(x.z) + "," + format_double(std::isfinite(peak) ? peak : NAN) + "," +
+           format_double(at) + "," + format_double(std::isfinite(fpeak) ? fpeak : NAN) + "," +
+           format_double(fat) + "\n";
   }
   return out;
 }

@@ -3,7 +3,6 @@ add_library(partvtk_core STATIC
   selection.cpp
   part_series.cpp
   vtp_file.cpp
-  pvd_file.cpp
   bodies.cpp
   convert.cpp
   progress_display.cpp

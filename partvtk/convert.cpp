@@ -6,16 +6,16 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 #include <system_error>
 
 #include "core/error.hpp"
+#include "core/memory.hpp"
 #include "io/atomic_file.hpp"
 #include "io/excluded_file.hpp"
 #include "io/particle_file.hpp"
-#include "partvtk/pvd_file.hpp"
+#include "vtk/pvd_file.hpp"
 
 namespace sph::partvtk {
 namespace {
@@ -25,17 +25,6 @@ namespace fs = std::filesystem;
 /// Memory one part in flight takes per particle: the rows read (51 bytes) and the poly data
 /// built from them (points, vertex cells and arrays, about 71 bytes), rounded up.
 constexpr std::uint64_t kBytesPerParticle = 128;
-
-/// MemAvailable of /proc/meminfo in bytes, 0 where it cannot be read.
-std::uint64_t available_memory_bytes() {
-  std::ifstream in("/proc/meminfo");
-  std::string key;
-  std::uint64_t value = 0;
-  std::string unit;
-  while (in >> key >> value >> unit)
-    if (key == "MemAvailable:") return value * 1024;
-  return 0;
-}
 
 /// The threads to use: the request (or all cores), no more than parts, and no more than half
 /// the available memory holds parts of `max_rows` rows at once.

@@ -19,4 +19,14 @@ std::uint64_t peak_rss_bytes() {
   return 0;
 }
 
+std::uint64_t available_memory_bytes() {
+  std::ifstream in("/proc/meminfo");
+  std::string key;
+  std::uint64_t value = 0;
+  std::string unit;
+  while (in >> key >> value >> unit)
+    if (key == "MemAvailable:") return value * 1024;
+  return 0;
+}
+
 }  // namespace sph

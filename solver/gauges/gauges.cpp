@@ -73,43 +73,6 @@ std::string number(double v) {
   return std::string(buf, r.ptr);
 }
 
-/// The boundary mk of a force gauge's <target mkbound="..">: comma-separated values and
-/// inclusive ranges ("1,3-5"), each 0 to the largest a stored mk can hold.
-std::vector<int> read_mk_list(const XmlDoc& doc, const XmlElement* e, const std::string& text,
-                              int mkfluid_count) {
-  std::vector<int> out;
-  const int top = 65535 - mkfluid_count - 1;
-  const auto value = [&](const std::string& v) {
-    int x = -1;
-    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
-    if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size() || x < 0 || x > top)
-      doc.fail(e,
-               "mkbound=\"" + text + "\": '" + v + "' is not a boundary mk (0 to " +
-                   std::to_string(top) + ")",
-               "give mkbound values or ranges such as 1,3-5");
-    return x;
-  };
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    std::size_t end = text.find(',', at);
-    if (end == std::string::npos) end = text.size();
-    std::string item = text.substr(at, end - at);
-    item.erase(0, item.find_first_not_of(" \t"));
-    item.erase(item.find_last_not_of(" \t") + 1);
-    const std::size_t dash = item.find('-', 1);
-    const int first = value(item.substr(0, dash));
-    const int last = dash == std::string::npos ? first : value(item.substr(dash + 1));
-    if (last < first)
-      doc.fail(e, "mkbound=\"" + text + "\": the range '" + item + "' runs backwards",
-               "write it lowest first");
-    for (int m = first; m <= last; ++m) out.push_back(m);
-    at = end + 1;
-  }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
-  return out;
-}
-
 /// <distlimit value|coefdp|coefh> of a maxz or runup gauge (default dp).
 double read_dist_limit(const XmlDoc& doc, const XmlElement* e, double dp, double h) {
   const XmlElement* c = optional_child(doc, e, "distlimit");
@@ -234,7 +197,11 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
                    "elements");
       const XmlElement* target = required_child(doc, e, "target");
       check_attributes(doc, target, {"mkbound"});
-      g.mkbound = read_mk_list(doc, target, attr_string(doc, target, "mkbound"), mkfluid_count);
+      const std::string list = attr_string(doc, target, "mkbound");
+      const std::string problem = parse_mkbound_list(list, mkfluid_count, g.mkbound);
+      if (!problem.empty())
+        doc.fail(target, "mkbound=\"" + list + "\": " + problem,
+                 "give mkbound values and ranges, lowest first, such as 1,3-5");
       for (int m : g.mkbound) g.mk.push_back(static_cast<std::uint16_t>(m + mkfluid_count + 1));
       if (const XmlElement* c = optional_child(doc, e, "momentpoint"))
         g.moment_point = attr_vec3(doc, c);
@@ -283,6 +250,13 @@ std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double d
     out.push_back(std::move(g));
   }
   return out;
+}
+
+std::string force_gauge_row(double t, const WallLoad& w) {
+  std::string row = number(t);
+  for (double v : {w.force.x, w.force.y, w.force.z, w.moment.x, w.moment.y, w.moment.z})
+    row += "," + number(v);
+  return row;
 }
 
 GaugeSet::GaugeSet(std::vector<GaugeDef> defs, const SampleSettings& settings,
@@ -469,9 +443,7 @@ void GaugeSet::compute(double t, const ParticleState& s, std::span<const float> 
     } else if (g.def.kind == GaugeDef::Kind::kForce) {
       const std::size_t at =
           std::find(force_gauges.begin(), force_gauges.end(), k) - force_gauges.begin();
-      const WallLoad& w = loads[at];
-      for (double v : {w.force.x, w.force.y, w.force.z, w.moment.x, w.moment.y, w.moment.z})
-        row += "," + number(v);
+      row = force_gauge_row(t, loads[at]);
     } else if (g.def.kind == GaugeDef::Kind::kVelocity) {
       for (int c = 0; c < 3; ++c) row += "," + number(samples[0].vel[c]);
     } else {

@@ -31,6 +31,7 @@
 #include "io/particle_arrays.hpp"
 #include "sampling/free_surface.hpp"
 #include "sampling/sample_types.hpp"
+#include "solver/gauges/wall_loads.hpp"
 #include "solver/parallel/decomposition.hpp"
 #include "solver/parallel/ranks.hpp"
 #include "solver/physics/materials.hpp"
@@ -69,6 +70,9 @@ struct GaugeDef {
 /// boundary's stored mk is mkbound + mkfluid_count + 1).
 std::vector<GaugeDef> read_gauges(const std::string& case_xml, int dim, double dp, double h,
                                   double mass_fluid, double time_out, int mkfluid_count);
+
+/// A force gauge's CSV row (time, force, moment), as computeforces writes it too.
+std::string force_gauge_row(double t, const WallLoad& w);
 
 class GaugeSet {
  public:

@@ -1,6 +1,7 @@
 #include "solver/gauges/wall_loads.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 #include "solver/floating/exact_sum.hpp"
@@ -26,6 +27,39 @@ struct TargetsOfMk {
 };
 
 }  // namespace
+
+std::string parse_mkbound_list(const std::string& text, int mkfluid_count, std::vector<int>& out) {
+  out.clear();
+  const int top = 65535 - mkfluid_count - 1;
+  std::string problem;
+  const auto value = [&](const std::string& v) {
+    int x = -1;
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
+    if (v.empty() || r.ec != std::errc() || r.ptr != v.data() + v.size() || x < 0 || x > top) {
+      if (problem.empty())
+        problem = "'" + v + "' is not a boundary mk (0 to " + std::to_string(top) + ")";
+      return -1;
+    }
+    return x;
+  };
+  for (std::size_t at = 0; at <= text.size();) {
+    std::size_t end = text.find(',', at);
+    if (end == std::string::npos) end = text.size();
+    std::string item = text.substr(at, end - at);
+    item.erase(0, item.find_first_not_of(" \t"));
+    item.erase(item.find_last_not_of(" \t") + 1);
+    const std::size_t dash = item.find('-', 1);
+    const int first = value(item.substr(0, dash));
+    const int last = dash == std::string::npos ? first : value(item.substr(dash + 1));
+    if (!problem.empty()) return problem;
+    if (last < first) return "the range '" + item + "' runs backwards";
+    for (int m = first; m <= last; ++m) out.push_back(m);
+    at = end + 1;
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return "";
+}
 
 std::vector<WallLoad> sum_wall_loads(const ParticleState& s, std::span<const float> ace,
                                      const MaterialTable& materials,

@@ -17,6 +17,7 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 #include "core/vec3.hpp"
@@ -25,6 +26,13 @@
 #include "solver/state/particle_state.hpp"
 
 namespace sph::solver {
+
+/// A list of boundary mk as the case names them (mkbound): comma-separated values and inclusive
+/// ranges, "1,3-5" (blanks around an item allowed), each 0 to the largest a stored mk can hold
+/// with `mkfluid_count` fluid mk. Fills `out` (sorted, no repeats) and returns "", or returns
+/// the problem: "'x' is not a boundary mk (0 to N)", "the range '3-1' runs backwards". The
+/// force gauge's <target mkbound> and computeforces's --mkbound.
+std::string parse_mkbound_list(const std::string& text, int mkfluid_count, std::vector<int>& out);
 
 /// One set of boundary particles and the point its moment is taken about.
 struct LoadTarget {

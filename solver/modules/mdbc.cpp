@@ -17,18 +17,9 @@ namespace {
 
 class MdbcModule final : public StepModule {
  public:
-  explicit MdbcModule(const Run& run) {
-    const Parameters& p = run.case_def.parameters;
-    settings_.dim = run.constants.dim;
-    settings_.cubic = p.kernel == 1;
-    settings_.h = run.constants.h;
-    settings_.rho0 = run.constants.rho0;
-    settings_.mass_fluid = run.constants.massfluid;
-    settings_.threshold = p.mdbc_threshold;
-    settings_.dp = run.header.dp;
-    settings_.slip_mode = p.slip_mode;
-    no_penetration_ = p.no_penetration == 1;
-  }
+  explicit MdbcModule(const Run& run)
+      : settings_(MdbcSettings::of(run.case_def, run.constants, run.header.dp)),
+        no_penetration_(run.case_def.parameters.no_penetration == 1) {}
   std::vector<Field> fields() const override { return {Field::normal}; }
 
   void load(Run& run, const Checkpoint*) override {

@@ -11,6 +11,21 @@
 #include "kernels/wendland.hpp"
 
 namespace sph::solver {
+
+MdbcSettings MdbcSettings::of(const CaseDef& c, const ResolvedConstants& k, double dp) {
+  const Parameters& p = c.parameters;
+  MdbcSettings s;
+  s.dim = k.dim;
+  s.cubic = p.kernel == 1;
+  s.h = k.h;
+  s.rho0 = k.rho0;
+  s.mass_fluid = k.massfluid;
+  s.threshold = p.mdbc_threshold;
+  s.dp = dp;
+  s.slip_mode = p.slip_mode;
+  return s;
+}
+
 namespace {
 
 /// One thread's fluid candidates of a ghost node kept within the support: separations

@@ -40,6 +40,7 @@
 #include <string>
 #include <vector>
 
+#include "case/case_def.hpp"
 #include "core/scratch_arena.hpp"
 #include "neighbour/cell_list.hpp"
 #include "solver/state/particle_state.hpp"
@@ -56,6 +57,9 @@ struct MdbcSettings {
   double determinant_limit = 1e-3;
   double dp = 0;      ///< particle spacing (the no-penetration band is dp / 4)
   int slip_mode = 1;  ///< SlipMode: 1 the wall's velocity, 2 no-slip, 3 free slip
+
+  /// The settings of a case (its parameters and resolved constants; dp the particle files').
+  static MdbcSettings of(const CaseDef& c, const ResolvedConstants& k, double dp);
 };
 
 /// How the corrected particles of one call went.

@@ -1,15 +1,9 @@
-#include "partvtk/pvd_file.hpp"
+#include "vtk/pvd_file.hpp"
 
-#include <charconv>
+#include "case/xml_doc.hpp"
 
-namespace sph::partvtk {
+namespace sph {
 namespace {
-
-std::string number_text(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 /// `text` with the five XML special characters escaped, for an attribute value.
 std::string xml_escaped(const std::string& text) {
@@ -46,10 +40,10 @@ std::string pvd_text(const std::vector<PvdEntry>& entries) {
       "<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <Collection>\n";
   for (const PvdEntry& e : entries)
-    s += "    <DataSet timestep=\"" + number_text(e.time) + "\" group=\"\" part=\"0\" file=\"" +
+    s += "    <DataSet timestep=\"" + format_double(e.time) + "\" group=\"\" part=\"0\" file=\"" +
          xml_escaped(e.file) + "\"/>\n";
   s += "  </Collection>\n</VTKFile>\n";
   return s;
 }
 
-}  // namespace sph::partvtk
+}  // namespace sph

@@ -1,11 +1,12 @@
 #pragma once
-// The ParaView collection file (DIR/parts.pvd) that lists the .vtp parts with their times,
-// so that ParaView opens them as one time series.
+// The ParaView collection file (partvtk's DIR/parts.pvd, measuretool's grid.pvd and
+// surface.pvd, computeforces's forces.pvd) that lists a series' VTK files with their times, so
+// that ParaView opens them as one time series.
 
 #include <string>
 #include <vector>
 
-namespace sph::partvtk {
+namespace sph {
 
 struct PvdEntry {
   std::string file;  ///< relative to the .pvd file: "part_0003.vtp"
@@ -17,4 +18,4 @@ struct PvdEntry {
 /// double.
 std::string pvd_text(const std::vector<PvdEntry>& entries);
 
-}  // namespace sph::partvtk
+}  // namespace sph
