@@ -54,6 +54,10 @@ t_end = max(t for t in mt if t in past)
 assert float(past[t_end][2]) > 0, "no water crossed x = 0.65 m by t %g" % t_end
 assert float(top07[t_end][1]) > 0, "the column at x = 0.7 m stayed dry to t %g" % t_end
 assert 0.65 < float(tip[t_end][1]) < 1.2, "the front's tip at x = %s at t %g" % (tip[t_end][1], t_end)
+# The tip is the last particle, the swl front the interpolated surface beyond it: within a dp
+# (docs/TOOLS.md: the front on a horizontal line lies 0.69 dp beyond the last particle in 2D).
+lead = float(front[t_end][1]) - float(tip[t_end][1])
+assert 0 <= lead <= 0.02, "the swl front %s m ahead of the runup tip at t %g (expected 0 to dp)" % (lead, t_end)
 assert checked >= 3, "only %d part times compared" % checked
 print("gauges and measuretool agree at %d part times (swl, maxz, runup and flow identical, velocity within "
       "float rounding); %s m^2 crossed x = 0.65 m, the water at x = 0.7 m %s m high, the tip at x = %s m"
